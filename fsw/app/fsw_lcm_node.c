@@ -12,6 +12,8 @@ static void reset_trial(fsw_lcm_node_t *node, int32_t trial)
 {
     /* A new trial is a new satellite: cold start, no ephemerides, no clock knowledge. */
     (void)fsw_nav_init(&node->nav, &node->cfg);
+    memset(node->glo_nodes, 0, sizeof node->glo_nodes);
+    (void)fsw_nav_attach_glo_nodes(&node->nav, node->glo_nodes, FSW_GLO_EPH_SLOTS);
     node->trial = trial;
     node->last_epoch = -1;
 }
@@ -125,6 +127,7 @@ int fsw_lcm_node_start(fsw_lcm_node_t *node, lcm_t *lc, const fsw_nav_config_t *
     node->cfg = *cfg;
     fsw_status_t st = fsw_nav_init(&node->nav, cfg);
     if (st != FSW_OK) return (int)st;
+    (void)fsw_nav_attach_glo_nodes(&node->nav, node->glo_nodes, FSW_GLO_EPH_SLOTS);
     node->trial = -1;
     node->last_epoch = -1;
     node->leap_s = 18; /* GPS - UTC since 2017-01-01 (IERS Bulletin C) */

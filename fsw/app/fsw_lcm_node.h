@@ -30,6 +30,7 @@ typedef struct fsw_lcm_node {
     lcm_t *lcm;
     fsw_nav_config_t cfg;
     fsw_nav_state_t nav;
+    fsw_glo_node_t glo_nodes[FSW_GLO_EPH_SLOTS]; /* lent to nav: GLONASS states from the last integration node */
     fsw_nav_output_t out;
     int32_t trial;
     int64_t last_epoch;         /* -1 before the first epoch of a trial */

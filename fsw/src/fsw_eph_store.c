@@ -122,3 +122,15 @@ fsw_status_t fsw_nav_add_glo_ephemeris(fsw_nav_state_t *st, const fsw_glo_epheme
     fsw_glo_eph_pack(eph, &st->glo[use]);
     return FSW_OK;
 }
+
+fsw_status_t fsw_nav_attach_glo_nodes(fsw_nav_state_t *st, fsw_glo_node_t *nodes, int count)
+{
+    if (st == 0) {
+        return FSW_E_NULL;
+    }
+    if (nodes != 0 && count < FSW_GLO_EPH_SLOTS) {
+        return FSW_E_RANGE;
+    }
+    st->glo_nodes = nodes;
+    return FSW_OK;
+}

@@ -127,34 +127,71 @@ static void glo_rk4(double y[6], const float acc[3], double h)
     }
 }
 
-fsw_status_t fsw_glo_sat_state(const fsw_glo_eph_slot_t *s, fsw_gps_time_t t, fsw_sat_state_t *out)
+static int node_matches(const fsw_glo_node_t *n, const fsw_glo_eph_slot_t *s, int32_t k)
+{
+    /* Same ephemeris, same side of tb, and not beyond the target node: it lies on the path from tb to node k. */
+    return n != 0 && n->slot == s->slot && n->week == s->week && n->tb_tow_s == s->tb_tow_s &&
+           n->pos0_m == s->pos_m[0] && ((k >= 0 && n->k >= 0 && n->k <= k) || (k < 0 && n->k <= 0 && n->k >= k));
+}
+
+fsw_status_t fsw_glo_sat_state_node(const fsw_glo_eph_slot_t *s, fsw_gps_time_t t, fsw_glo_node_t *node,
+                                    fsw_sat_state_t *out)
 {
     if (s == 0 || out == 0) {
         return FSW_E_NULL;
     }
     const double dt = fsw_time_diff(t, s->week, s->tb_tow_s);
-    double y[6] = {s->pos_m[0], s->pos_m[1], s->pos_m[2], s->vel_m_s[0], s->vel_m_s[1], s->vel_m_s[2]};
-    /* Equal steps no longer than FSW_GLO_RK4_STEP_S from tb to t: the result depends only on (ephemeris, t). */
     const double span = fsw_fabs(dt);
     if (span > GLO_MAX_SPAN_S) {
         return FSW_E_EPH_STALE; /* bounds the work: the integration never runs for more than a day of steps */
     }
-    int nsteps = (int)fsw_floor(span / FSW_GLO_RK4_STEP_S);
-    if ((double)nsteps * FSW_GLO_RK4_STEP_S < span) {
-        nsteps += 1;
-    }
-    if (nsteps > 0) {
-        const double h = dt / (double)nsteps;
-        for (int k = 0; k < nsteps; ++k) {
-            glo_rk4(y, s->acc_m_s2, h);
+    /* Grid tb + k h, k toward t: full steps of exactly +-h to node k, then the remainder. The result depends only on
+     * (ephemeris, t), whichever node the integration continues from. */
+    const double h = (dt >= 0.0) ? FSW_GLO_RK4_STEP_S : -FSW_GLO_RK4_STEP_S;
+    const int32_t nsteps = (int32_t)fsw_floor(span / FSW_GLO_RK4_STEP_S);
+    const int32_t k = (dt >= 0.0) ? nsteps : -nsteps;
+    double y[6];
+    int32_t done;
+    if (node_matches(node, s, k)) {
+        for (int i = 0; i < 6; ++i) {
+            y[i] = node->y[i];
         }
+        done = (node->k >= 0) ? node->k : -node->k;
+    } else {
+        for (int i = 0; i < 3; ++i) {
+            y[i] = s->pos_m[i];
+            y[i + 3] = s->vel_m_s[i];
+        }
+        done = 0;
     }
-    for (int k = 0; k < 3; ++k) {
-        out->pos_m[k] = y[k];
-        out->vel_m_s[k] = y[k + 3];
+    for (int32_t j = done; j < nsteps; ++j) {
+        glo_rk4(y, s->acc_m_s2, h);
+    }
+    if (node != 0) {
+        for (int i = 0; i < 6; ++i) {
+            node->y[i] = y[i];
+        }
+        node->tb_tow_s = s->tb_tow_s;
+        node->pos0_m = s->pos_m[0];
+        node->k = k;
+        node->week = s->week;
+        node->slot = s->slot;
+    }
+    const double rest = dt - (double)k * FSW_GLO_RK4_STEP_S;
+    if (rest != 0.0) {
+        glo_rk4(y, s->acc_m_s2, rest);
+    }
+    for (int i = 0; i < 3; ++i) {
+        out->pos_m[i] = y[i];
+        out->vel_m_s[i] = y[i + 3];
     }
     /* Satellite time minus GPS time: t_glo = t_sv + tau_n - gamma_n (t - tb) and t_gps = t_glo + tau_gps. */
     out->clock_s = -s->tau_n_s + (double)s->gamma_n * dt - s->tau_gps_s;
     out->clock_drift = (double)s->gamma_n;
     return FSW_OK;
+}
+
+fsw_status_t fsw_glo_sat_state(const fsw_glo_eph_slot_t *s, fsw_gps_time_t t, fsw_sat_state_t *out)
+{
+    return fsw_glo_sat_state_node(s, t, 0, out);
 }

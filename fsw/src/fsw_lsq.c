@@ -73,8 +73,11 @@ double fsw_chi2_threshold(int dof, double z)
 /* Satellite position rotated into the reception-time axes for travel time tau (R3(we tau), Sagnac). */
 static void sagnac_rotate(const double s[3], double tau, double out[3])
 {
+    /* th < 1e-5 rad for any receiver below 20,000 km altitude: the series to th^3 is exact in double precision
+     * (the next terms are below 1e-21) and avoids two libm calls per line of sight and iteration. */
     const double th = FSW_GPS_OMEGA_E * tau;
-    const double c = fsw_cos(th), sn = fsw_sin(th);
+    const double th2 = th * th;
+    const double c = 1.0 - 0.5 * th2, sn = th * (1.0 - th2 / 6.0);
     out[0] = c * s[0] + sn * s[1];
     out[1] = -sn * s[0] + c * s[1];
     out[2] = s[2];
@@ -148,7 +151,11 @@ static void lsq_accumulate(const fsw_lsq_sat_t *sats, int n, int skip, const fsw
     p->sumw = 0.0;
 
     const double rx2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
-    const int atmo = (opt->iono_enable || opt->tropo_enable) && rx2 > LSQ_NEAR_EARTH_M * LSQ_NEAR_EARTH_M;
+    /* Above a + tropo_max_height_m the geodetic height is above the gate too (h >= r - a outside the ellipsoid):
+     * the troposphere and the automatic ionosphere are exactly zero there, so the site is not even computed. */
+    const double gate_r = FSW_WGS84_A + opt->tropo_max_height_m;
+    const int atmo = (opt->iono_enable || opt->tropo_enable) && rx2 > LSQ_NEAR_EARTH_M * LSQ_NEAR_EARTH_M &&
+                     (opt->iono_enable == 1 || !(rx2 > gate_r * gate_r));
     lsq_site_t site;
     if (atmo) {
         fsw_ecef_to_geodetic(x, &site.lat, &site.lon, &site.h);

@@ -12,6 +12,7 @@ typedef char fsw_nav_check_obs_index[(FSW_MAX_OBS <= 127 && FSW_MAX_CHANNELS <= 
 
 #define LN10_OVER_20 0.11512925464970229 /* ln(10) / 20: dB to amplitude ratio */
 #define WARM_START_MAX_AGE_S 600.0        /* start Gauss-Newton from the last fix if it is younger than this */
+#define WARM_START_CARRY_MAX_S 60.0       /* ... and carry it on at the last velocity over gaps up to this */
 
 static void output_reset(fsw_nav_output_t *out)
 {
@@ -80,29 +81,28 @@ FSW_NOINLINE static fsw_status_t make_lsq_sat(const fsw_nav_state_t *st, const f
 {
     fsw_sat_state_t ss;
     const fsw_gps_time_t t0 = fsw_time_add(now, -o->pseudorange_m / FSW_C_M_S);
-    double dt_sv = 0.0, lambda;
+    double lambda;
     fsw_status_t s = FSW_OK;
     float iono_scale = 1.0f;
     if (k->system == FSW_SYS_GPS) {
-        const fsw_gps_eph_slot_t *e = fsw_eph_find_gps(st, k->prn);
-        for (int it = 0; it < 2 && s == FSW_OK; ++it) { /* the clock changes by < 1e-12 s over the iteration */
-            s = fsw_gps_sat_state(e, fsw_time_add(t0, -dt_sv), &ss);
-            dt_sv = ss.clock_s;
-        }
+        s = fsw_gps_sat_state(fsw_eph_find_gps(st, k->prn), t0, &ss);
         lambda = FSW_C_M_S / FSW_GPS_L1_HZ;
     } else {
         const fsw_glo_eph_slot_t *e = fsw_eph_find_glo(st, k->prn);
-        s = fsw_glo_sat_state(e, t0, &ss); /* clock first, then the state at the corrected time */
-        if (s == FSW_OK) {
-            dt_sv = ss.clock_s;
-            s = fsw_glo_sat_state(e, fsw_time_add(t0, -dt_sv), &ss);
-        }
+        fsw_glo_node_t *node = (st->glo_nodes != 0 && e != 0) ? &st->glo_nodes[e - st->glo] : 0;
+        s = fsw_glo_sat_state_node(e, t0, node, &ss);
         const double f = fsw_glo_l1_hz(e->freq_channel);
         lambda = FSW_C_M_S / f;
         iono_scale = (float)((FSW_GPS_L1_HZ / f) * (FSW_GPS_L1_HZ / f)); /* ionosphere scales with 1/f^2 */
     }
     if (s != FSW_OK) {
         return s;
+    }
+    /* One ephemeris evaluation at t0, then the satellite clock's own shift of the transmit time (|dt_sv| < 1 ms) on
+     * the velocity: the neglected 0.5 |a| dt_sv^2 is below 1e-6 m, and the clock changes by < 1e-14 s. */
+    const double dt_sv = ss.clock_s;
+    for (int a = 0; a < 3; ++a) {
+        ss.pos_m[a] -= ss.vel_m_s[a] * dt_sv;
     }
     for (int a = 0; a < 3; ++a) {
         out->pos_m[a] = ss.pos_m[a];
@@ -131,9 +131,13 @@ static void lsq_prior_from(const fsw_nav_state_t *st, int full, double bias_m, f
     p->estimate_clock = full;
     p->clock_bias_m = bias_m;
     p->tow_s = now.tow_s;
-    if (st->has_fix && fsw_fabs(fsw_time_diff(now, st->fix_time.week, st->fix_time.tow_s)) < WARM_START_MAX_AGE_S) {
+    const double age = st->has_fix ? fsw_time_diff(now, st->fix_time.week, st->fix_time.tow_s) : 0.0;
+    if (st->has_fix && fsw_fabs(age) < WARM_START_MAX_AGE_S) {
+        /* Over a short gap the last velocity brings the start within metres (0.5 g t^2: 5 m after 1 s in LEO), which
+         * saves one Gauss-Newton iteration; over longer ones the orbit's curvature makes a straight line no better. */
+        const double carry = (age > 0.0 && age <= WARM_START_CARRY_MAX_S) ? age : 0.0;
         for (int k = 0; k < 3; ++k) {
-            p->x0_m[k] = st->fix_pos_m[k];
+            p->x0_m[k] = st->fix_pos_m[k] + (double)st->fix_vel_m_s[k] * carry;
         }
     }
 }
@@ -254,6 +258,7 @@ FSW_NOINLINE static void nav_fix(fsw_nav_state_t *st, const fsw_epoch_t *meas, i
         out->pos_ecef_m[a] = res->pos_m[a];
         out->vel_ecef_m_s[a] = res->vel_valid ? res->vel_m_s[a] : 0.0;
         st->fix_pos_m[a] = res->pos_m[a];
+        st->fix_vel_m_s[a] = res->vel_valid ? (float)res->vel_m_s[a] : 0.0f;
     }
     out->vel_valid = (uint8_t)res->vel_valid;
     out->clock_bias_m = res->clock_bias_m;

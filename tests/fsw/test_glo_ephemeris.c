@@ -170,6 +170,48 @@ static void test_glo_check_rejects_each_bad_field(void **state)
     assert_int_equal(fsw_glo_eph_check(&e), FSW_E_RANGE);
 }
 
+/* The optional integration node changes the cost, never the answer: any sequence of times (forward at 1 Hz,
+ * backwards, jumps across tb, another ephemeris in the same node, a garbage node) gives bit-identical states. */
+static void test_glo_node_gives_bit_identical_states(void **state)
+{
+    (void)state;
+    fsw_glo_ephemeris_t e = base_eph();
+    fsw_glo_eph_slot_t a, b;
+    fsw_glo_eph_pack(&e, &a);
+    e.slot = 6;
+    e.pos_m[0] += 1000.0;
+    fsw_glo_eph_pack(&e, &b);
+    fsw_glo_node_t node;
+    unsigned char *raw = (unsigned char *)&node;
+    for (size_t i = 0; i < sizeof node; ++i) {
+        raw[i] = (unsigned char)(0xA5u ^ i); /* any content is safe */
+    }
+    static const double offsets[] = {-900.0, -899.3, -600.0, -59.99, -60.0, 0.0, 0.4, 1.4, 59.9, 60.0, 61.0,
+                                     300.0, 299.0, 900.0, -120.0, 120.0, 842.25};
+    int evaluations = 0, steps_saved = 0;
+    for (int pass = 0; pass < 3; ++pass) {
+        for (size_t i = 0; i < sizeof offsets / sizeof offsets[0]; ++i) {
+            for (int j = 0; j < 40; ++j) { /* 1 Hz runs from each offset */
+                const fsw_glo_eph_slot_t *s = (pass == 1 && (j % 7) == 3) ? &b : &a;
+                const fsw_gps_time_t t = {s->week, s->tb_tow_s + offsets[i] + (double)j};
+                fsw_sat_state_t plain, cached;
+                const int32_t before = node.k;
+                assert_int_equal(fsw_glo_sat_state(s, t, &plain), FSW_OK);
+                assert_int_equal(fsw_glo_sat_state_node(s, t, &node, &cached), FSW_OK);
+                assert_memory_equal(&plain, &cached, sizeof plain);
+                if (node.k == before && before != 0) {
+                    ++steps_saved;
+                }
+                ++evaluations;
+            }
+        }
+    }
+    assert_true(evaluations > 2000);
+    assert_true(steps_saved > evaluations / 2); /* the node is actually reused */
+    fsw_sat_state_t st;
+    assert_int_equal(fsw_glo_sat_state_node(0, (fsw_gps_time_t){a.week, a.tb_tow_s}, &node, &st), FSW_E_NULL);
+}
+
 static void test_glo_carrier_follows_the_fdma_channel(void **state)
 {
     (void)state;
@@ -184,6 +226,7 @@ int main(void)
         cmocka_unit_test(test_glo_state_matches_inertial_integration),
         cmocka_unit_test(test_glo_age_window_is_configurable),
         cmocka_unit_test(test_glo_check_rejects_each_bad_field),
+        cmocka_unit_test(test_glo_node_gives_bit_identical_states),
         cmocka_unit_test(test_glo_carrier_follows_the_fdma_channel),
     };
     return cmocka_run_group_tests_name("fsw_glo_ephemeris", tests, NULL, NULL);

@@ -46,9 +46,26 @@ void fsw_glo_eph_pack(const fsw_glo_ephemeris_t *eph, fsw_glo_eph_slot_t *slot);
 fsw_status_t fsw_gps_eph_age(const fsw_gps_eph_slot_t *slot, fsw_gps_time_t t, double *age_s);
 fsw_status_t fsw_glo_eph_age(const fsw_glo_eph_slot_t *slot, fsw_gps_time_t t, double max_age_s, double *age_s);
 
-/* Satellite state at GPS time t. No age check here (callers check with *_age first). */
+/* Satellite state at GPS time t. No age check here (callers check with *_age first). GLONASS: Runge-Kutta steps of
+ * exactly FSW_GLO_RK4_STEP_S from tb to the last grid node tb + k h before t (k toward t), then one partial step. */
 fsw_status_t fsw_gps_sat_state(const fsw_gps_eph_slot_t *slot, fsw_gps_time_t t, fsw_sat_state_t *out);
 fsw_status_t fsw_glo_sat_state(const fsw_glo_eph_slot_t *slot, fsw_gps_time_t t, fsw_sat_state_t *out);
+
+/* Optional, caller-owned memory of one GLONASS integration node: the state at tb + k h of the ephemeris it names.
+ * With it, the next evaluation continues from that node instead of from tb (at 1 Hz one partial step, plus one
+ * full step a minute, instead of up to 15 steps). Every node is reached by the same steps either way, so the
+ * result is bit for bit that of fsw_glo_sat_state. Zero-initialise before first use; any content is safe (a node
+ * that does not match the ephemeris is ignored and overwritten). */
+typedef struct fsw_glo_node {
+    double y[6];          /* position, m, and velocity, m/s, PZ-90 */
+    double tb_tow_s;      /* the ephemeris it belongs to: tb, week, slot and its first position component */
+    double pos0_m;
+    int32_t k;            /* signed node index: the state is at tb + k FSW_GLO_RK4_STEP_S */
+    int16_t week, slot;   /* slot 0: empty */
+} fsw_glo_node_t;
+
+fsw_status_t fsw_glo_sat_state_node(const fsw_glo_eph_slot_t *slot, fsw_gps_time_t t, fsw_glo_node_t *node,
+                                    fsw_sat_state_t *out);
 
 /* L1 carrier frequency of a GLONASS FDMA channel k, Hz. */
 double fsw_glo_l1_hz(int freq_channel);

@@ -67,6 +67,8 @@ typedef struct fsw_nav_state {
     fsw_lsq_result_t lsq_result;
     uint32_t epochs;                  /* accepted epochs */
     uint32_t init_magic;              /* set by fsw_nav_init */
+    float fix_vel_m_s[3];             /* velocity of the last fix (0 if none): carries the next start point */
+    fsw_glo_node_t *glo_nodes;        /* optional caller-owned nodes, one per glo[] entry (fsw_nav_attach_glo_nodes) */
     uint8_t has_time, has_fix, has_full_fix;
 } fsw_nav_state_t;
 
@@ -120,6 +122,12 @@ fsw_status_t fsw_nav_init(fsw_nav_state_t *st, const fsw_nav_config_t *cfg);
  * st->rejected; an unhealthy one also removes the satellite's stored ephemeris. */
 fsw_status_t fsw_nav_add_gps_ephemeris(fsw_nav_state_t *st, const fsw_gps_ephemeris_t *eph);
 fsw_status_t fsw_nav_add_glo_ephemeris(fsw_nav_state_t *st, const fsw_glo_ephemeris_t *eph);
+
+/* Optional: lends the state caller-owned GLONASS integration nodes, count >= FSW_GLO_EPH_SLOTS (zero them first;
+ * 48 bytes each), so that a GLONASS satellite state costs about one Runge-Kutta step instead of up to 15 (see
+ * fsw_glo_node_t). The fixes are bit for bit the same with or without. nodes = 0 detaches; fsw_nav_init detaches.
+ * Returns FSW_E_NULL, FSW_E_RANGE (count too small) or FSW_OK. */
+fsw_status_t fsw_nav_attach_glo_nodes(fsw_nav_state_t *st, fsw_glo_node_t *nodes, int count);
 
 /* One receiver epoch. Returns FSW_OK when the epoch was processed (out->status then says whether there is a fix),
  * FSW_E_NULL, FSW_E_RANGE (uninitialised state, bad epoch time) or FSW_E_TIME_BACKWARDS (epoch not later than the
