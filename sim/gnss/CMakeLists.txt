@@ -19,6 +19,7 @@ add_library(sepnav_sim_gnss STATIC
   ephemeris_gps.cpp
   ephemeris_glonass.cpp
   ephemeris_store.cpp
+  sat_state_interpolator.cpp
   visibility.cpp
   antenna.cpp
   link_budget.cpp

@@ -60,54 +60,110 @@ EphemerisStore::EphemerisStore(const Constellation& gps, const Constellation& gl
             tracks_[s.id].push_back(std::make_shared<const GlonassTrack>(e, opt.glonass.step_s,
                                                                          0.5 * opt.glonass.tb_interval_s + 60.0));
     }
+    build_grids();
+}
+
+namespace {
+
+// The grid of a list's reference times, or step 0 when they are not equally spaced (then the search is used).
+template <typename T, typename RefTime>
+void grid_of(const std::vector<T>& v, RefTime ref, GpsTime& first, double& step)
+{
+    first = ref(v.front());
+    step = v.size() > 1 ? gps_diff_s(ref(v[1]), first) : 1.0;
+    for (size_t k = 1; k < v.size(); ++k)
+        if (!(step > 0.0) || gps_diff_s(ref(v[k]), first) != static_cast<double>(k) * step) step = 0.0;
+}
+
+GpsTime gps_ref(const GpsEphemeris& e) { return GpsTime{e.week, e.toe_s}; }
+GpsTime glo_ref(const GlonassEphemeris& e) { return GpsTime{e.week, e.tb_tow_s}; }
+
+}  // namespace
+
+void EphemerisStore::build_grids()
+{
+    auto fill = [](auto& map, std::vector<Grid>& grids, auto ref) {
+        for (const auto& [id, list] : map) {
+            if (id < 0 || id > 1024 || list.empty()) continue;
+            if (grids.size() <= static_cast<size_t>(id)) grids.resize(static_cast<size_t>(id) + 1);
+            Grid& g = grids[static_cast<size_t>(id)];
+            g.list = &list;
+            g.count = static_cast<int>(list.size());
+            grid_of(list, ref, g.first, g.step_s);
+        }
+    };
+    fill(gps_, gps_grid_, gps_ref);
+    fill(glo_, glo_grid_, glo_ref);
+}
+
+// Same answer as nearest(): the entry with the nearest reference time, ties to the later one, -1 beyond half.
+int EphemerisStore::nearest_on_grid(const Grid& g, const GpsTime& t, double half)
+{
+    const double x = gps_diff_s(t, g.first) / g.step_s;
+    double k = std::floor(x + 0.5);
+    if (k < 0.0) k = 0.0;
+    if (k > g.count - 1) k = g.count - 1;
+    const double d = std::fabs(gps_diff_s(t, g.first) - k * g.step_s);
+    return d > half + 1e-9 ? -1 : static_cast<int>(k);
 }
 
 const GpsEphemeris* EphemerisStore::gps_at(int prn, const GpsTime& t) const
 {
-    const auto it = gps_.find(prn);
-    if (it == gps_.end()) return nullptr;
-    const int k = nearest(it->second, t, 0.5 * opt_.gps_toe_interval_s,
-                          [](const GpsEphemeris& e) { return GpsTime{e.week, e.toe_s}; });
-    return k < 0 ? nullptr : &it->second[static_cast<size_t>(k)];
+    const Grid* g = (prn >= 0 && static_cast<size_t>(prn) < gps_grid_.size()) ? &gps_grid_[static_cast<size_t>(prn)] : nullptr;
+    if (!g || !g->list) return nullptr;
+    const auto& list = *static_cast<const std::vector<GpsEphemeris>*>(g->list);
+    const double half = 0.5 * opt_.gps_toe_interval_s;
+    const int k = g->step_s > 0.0 ? nearest_on_grid(*g, t, half) : nearest(list, t, half, gps_ref);
+    return k < 0 ? nullptr : &list[static_cast<size_t>(k)];
 }
 
 const GlonassEphemeris* EphemerisStore::glonass_at(int slot, const GpsTime& t) const
 {
-    const auto it = glo_.find(slot);
-    if (it == glo_.end()) return nullptr;
-    const int k = nearest(it->second, t, 0.5 * opt_.glonass.tb_interval_s,
-                          [](const GlonassEphemeris& e) { return GpsTime{e.week, e.tb_tow_s}; });
-    return k < 0 ? nullptr : &it->second[static_cast<size_t>(k)];
+    const Grid* g = (slot >= 0 && static_cast<size_t>(slot) < glo_grid_.size()) ? &glo_grid_[static_cast<size_t>(slot)] : nullptr;
+    if (!g || !g->list) return nullptr;
+    const auto& list = *static_cast<const std::vector<GlonassEphemeris>*>(g->list);
+    const double half = 0.5 * opt_.glonass.tb_interval_s;
+    const int k = g->step_s > 0.0 ? nearest_on_grid(*g, t, half) : nearest(list, t, half, glo_ref);
+    return k < 0 ? nullptr : &list[static_cast<size_t>(k)];
 }
 
-SatTruthState EphemerisStore::gps_state(int prn, const GpsTime& t) const
+SatTruthState EphemerisStore::state_of(const GpsEphemeris& e, const GpsTime& t) const
 {
     SatTruthState out;
-    const GpsEphemeris* e = gps_at(prn, t);
-    if (!e) return out;
-    const GpsSatState s = gps_ephemeris_state(*e, t);
+    const GpsSatState s = gps_ephemeris_state(e, t);
     out.pos_m = s.pos_m;
     out.vel_m_s = s.vel_m_s;
-    out.clock_s = gps_l1_clock_s(*e, s);
+    out.clock_s = gps_l1_clock_s(e, s);
     out.clock_drift = s.clock_drift;
     out.valid = true;
     return out;
 }
 
-SatTruthState EphemerisStore::glonass_state(int slot, const GpsTime& t) const
+SatTruthState EphemerisStore::state_of(int slot, const GlonassEphemeris& e, const GpsTime& t) const
 {
-    SatTruthState out;
-    const GlonassEphemeris* e = glonass_at(slot, t);
-    if (!e) return out;
     const auto& list = glo_.at(slot);
-    const size_t k = static_cast<size_t>(e - list.data());
+    const size_t k = static_cast<size_t>(&e - list.data());
+    if (k >= list.size()) throw GnssInputError("GLONASS data set not of slot " + std::to_string(slot));
     const GlonassSatState s = tracks_.at(slot)[k]->state(t);
+    SatTruthState out;
     out.pos_m = s.pos_m;
     out.vel_m_s = s.vel_m_s;
     out.clock_s = s.clock_s;
     out.clock_drift = s.clock_drift;
     out.valid = true;
     return out;
+}
+
+SatTruthState EphemerisStore::gps_state(int prn, const GpsTime& t) const
+{
+    const GpsEphemeris* e = gps_at(prn, t);
+    return e ? state_of(*e, t) : SatTruthState{};
+}
+
+SatTruthState EphemerisStore::glonass_state(int slot, const GpsTime& t) const
+{
+    const GlonassEphemeris* e = glonass_at(slot, t);
+    return e ? state_of(slot, *e, t) : SatTruthState{};
 }
 
 }  // namespace sepnav

@@ -30,6 +30,23 @@ struct SatTruthState {
 class EphemerisStore {
 public:
     EphemerisStore() = default;
+    // Copies rebuild the flat lookup (it points into the maps); moves keep it (map nodes do not move).
+    EphemerisStore(const EphemerisStore& o) : opt_(o.opt_), gps_(o.gps_), glo_(o.glo_), tracks_(o.tracks_) { build_grids(); }
+    EphemerisStore& operator=(const EphemerisStore& o)
+    {
+        if (this != &o) {
+            opt_ = o.opt_;
+            gps_ = o.gps_;
+            glo_ = o.glo_;
+            tracks_ = o.tracks_;
+            gps_grid_.clear();
+            glo_grid_.clear();
+            build_grids();
+        }
+        return *this;
+    }
+    EphemerisStore(EphemerisStore&&) = default;
+    EphemerisStore& operator=(EphemerisStore&&) = default;
     // Generates ephemerides covering [t_start, t_end] for each satellite of the constellations given (either
     // may be empty). Throws GnssInputError on a bad span or options.
     EphemerisStore(const Constellation& gps, const Constellation& glonass, const GpsTime& t_start,
@@ -45,9 +62,25 @@ public:
 
     SatTruthState gps_state(int prn, const GpsTime& t) const;
     SatTruthState glonass_state(int slot, const GpsTime& t) const;
+    // The state at t from one given data set of this store (t need not be in its interval: nodes of an
+    // interpolation segment may reach past it; GLONASS within the track's span).
+    SatTruthState state_of(const GpsEphemeris& e, const GpsTime& t) const;
+    SatTruthState state_of(int slot, const GlonassEphemeris& e, const GpsTime& t) const;
 
 private:
+    // Flat lookup by PRN / slot (the maps stay the public view): each list's reference times are on a regular grid,
+    // so the nearest one is found by rounding instead of a search.
+    struct Grid {
+        const void* list = nullptr;  // the map's vector (GpsEphemeris or GlonassEphemeris), nullptr: unknown id
+        GpsTime first;               // reference time of entry 0
+        double step_s = 0.0;
+        int count = 0;
+    };
+    static int nearest_on_grid(const Grid& g, const GpsTime& t, double half);
+    void build_grids();
+
     EphemerisStoreOptions opt_;
+    std::vector<Grid> gps_grid_, glo_grid_;  // index: PRN / slot
     std::map<int, std::vector<GpsEphemeris>> gps_;
     std::map<int, std::vector<GlonassEphemeris>> glo_;
     std::map<int, std::vector<std::shared_ptr<const GlonassTrack>>> tracks_;

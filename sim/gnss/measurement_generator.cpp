@@ -41,6 +41,11 @@ void validate(const MeasurementConfig& c)
         throw GnssInputError("measurement: fading_sigma_db " + std::to_string(c.fading_sigma_db) + " outside [0, 20]");
     if (!(c.fading_tau_s >= 0.0 && c.fading_tau_s <= 1e5))
         throw GnssInputError("measurement: fading_tau_s " + std::to_string(c.fading_tau_s) + " outside [0, 1e5]");
+    if (!(c.sat_state_node_step_s == 0.0 ||
+          (c.sat_state_node_step_s > 0.0 && c.sat_state_node_step_s <= 60.0 &&
+           std::fmod(604800.0, c.sat_state_node_step_s) == 0.0)))
+        throw GnssInputError("measurement: sat_state_node_step_s " + std::to_string(c.sat_state_node_step_s) +
+                             " must be 0 (direct) or divide the GPS week within (0, 60] s");
     validate(c.link);
     validate(c.tracking);
     validate(c.antenna);
@@ -58,10 +63,14 @@ MeasurementGenerator::MeasurementGenerator(const EphemerisStore& eph, const Cons
         std::sort(list.begin(), list.end(), [](const Sat& a, const Sat& b) { return a.id < b.id; });
         sats_.insert(sats_.end(), list.begin(), list.end());
     }
+    if (cfg_.sat_state_node_step_s > 0.0) {
+        interp_.reserve(sats_.size());
+        for (const Sat& s : sats_) interp_.emplace_back(eph_, s.system, s.id, cfg_.sat_state_node_step_s);
+    }
 }
 
-SatelliteTruth MeasurementGenerator::truth_for(Sat& s, const ReceiverInput& in, double rx_height_m,
-                                               double iono_fraction) const
+SatelliteTruth MeasurementGenerator::truth_for(Sat& s, SatStateInterpolator* interp, const ReceiverInput& in,
+                                               double dt_s, double rx_height_m, double iono_fraction) const
 {
     using namespace constants;
     SatelliteTruth t;
@@ -70,21 +79,25 @@ SatelliteTruth MeasurementGenerator::truth_for(Sat& s, const ReceiverInput& in, 
     t.freq_channel = s.freq_channel;
     t.healthy = s.health == 0;
     auto state_at = [&](const GpsTime& when) {
+        if (interp) return interp->state(when);
         return s.system == GnssSystem::Gps ? eph_.gps_state(s.id, when) : eph_.glonass_state(s.id, when);
     };
     // Light-time solution: the satellite position at transmit time, carried into the Earth-fixed axes of the
     // reception time by the rotation omega_e tau (Sagnac). The ephemeris is evaluated once, at the previous
     // epoch's tau (tau changes by < 1e-4 s between 1 Hz epochs); within that step the satellite moves on a straight
     // line at its velocity, whose error 0.5 |a| dtau^2 is below 3e-9 m for dtau < 1e-4 s. A larger step (the first
-    // epoch) re-evaluates the ephemeris at the new estimate. tau converges to 1e-13 s (30 um of range).
+    // epoch) re-evaluates the ephemeris at the new estimate. tau converges to 1e-13 s (30 um of range). The first
+    // guess is the previous tau carried on at its rate: off by ~1e-8 s, so two fixed-point steps (each contracting
+    // by |rho_dot| / c < 3e-5) reach the tolerance.
     double tau_ref = s.last_tau_s;
     double tau = tau_ref;
+    const double tau_guess = tau_ref + s.last_tau_rate * dt_s;
     SatTruthState st;
     Eigen::Vector3d sv_pos = Eigen::Vector3d::Zero();
     for (int pass = 0; pass < 6; ++pass) {
         st = state_at(gps_add_s(in.t, -tau_ref));
         if (!st.valid) return t;
-        tau = tau_ref;
+        tau = pass == 0 ? tau_guess : tau_ref;
         for (int k = 0; k < 10; ++k) {
             sv_pos = st.pos_m + st.vel_m_s * (tau_ref - tau);
             const double tau_new = (rotate_small(sv_pos, kEarthRate * tau) - in.r_ecef_m).norm() / kSpeedOfLight;
@@ -115,6 +128,7 @@ SatelliteTruth MeasurementGenerator::truth_for(Sat& s, const ReceiverInput& in, 
     const double a = u.dot(t.sat_vel_m_s - in.v_ecef_m_s);
     const double b = u.dot(t.sat_vel_m_s + wz.cross(s_rot));
     t.range_rate_m_s = a / (1.0 + b / kSpeedOfLight);
+    s.last_tau_rate = t.range_rate_m_s / kSpeedOfLight;
 
     const OccultationResult occ = earth_occultation(in.r_ecef_m, rx_height_m, s_rot, cfg_.grazing_margin_m);
     t.earth_clear = occ.clear;
@@ -159,15 +173,16 @@ GnssEpoch MeasurementGenerator::measure(const ReceiverInput& in)
     GnssEpoch ep;
     ep.receiver_time = gps_add_s(in.t, in.clock_bias_s);
     ep.truth.reserve(sats_.size());
-    for (Sat& s : sats_) {
-        // Fixed draw order per satellite: fading, code noise, Doppler noise.
-        const double z_fade = rng_.normal(), z_pr = rng_.normal(), z_dop = rng_.normal();
+    for (size_t i = 0; i < sats_.size(); ++i) {
+        Sat& s = sats_[i];
+        // Deviates keyed by (epoch, satellite, use): fading (b = 2i), code and Doppler noise (b = 2i + 1).
         if (cfg_.fading_sigma_db > 0.0) {
+            const double z_fade = rng_.pair(epoch_count_, 2 * i).z0;
             // First-order Gauss-Markov with stationary sigma: x' = phi x + sqrt(1 - phi^2) sigma z.
             const double phi = (cfg_.fading_tau_s > 0.0 && dt > 0.0) ? std::exp(-dt / cfg_.fading_tau_s) : 0.0;
             s.fading_db = phi * s.fading_db + std::sqrt(1.0 - phi * phi) * cfg_.fading_sigma_db * z_fade;
         }
-        SatelliteTruth t = truth_for(s, in, rx_height, iono_fraction);
+        SatelliteTruth t = truth_for(s, interp_.empty() ? nullptr : &interp_[i], in, dt, rx_height, iono_fraction);
         if (t.reported) {
             GnssObservation o;
             o.system = s.system;
@@ -177,14 +192,16 @@ GnssEpoch MeasurementGenerator::measure(const ReceiverInput& in)
             o.pseudorange_m = t.geometric_range_m + kSpeedOfLight * (in.clock_bias_s - t.sat_clock_s) + t.iono_delay_m;
             o.doppler_hz = -f / kSpeedOfLight * (t.range_rate_m_s + kSpeedOfLight * (in.clock_drift - t.sat_clock_drift));
             if (cfg_.noise) {
-                o.pseudorange_m += t.pseudorange_sigma_m * z_pr;
-                o.doppler_hz += t.doppler_sigma_hz * z_dop;
+                const CounterNormal::Pair z = rng_.pair(epoch_count_, 2 * i + 1);
+                o.pseudorange_m += t.pseudorange_sigma_m * z.z0;
+                o.doppler_hz += t.doppler_sigma_hz * z.z1;
             }
             o.cn0_dbhz = t.cn0_dbhz;
             ep.obs.push_back(o);
         }
         ep.truth.push_back(t);
     }
+    ++epoch_count_;
     return ep;
 }
 

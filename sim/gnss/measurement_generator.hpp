@@ -1,8 +1,8 @@
 // GNSS measurement generation for one receiver epoch: for every satellite of the constellations, the truth
 // geometry (light-time solution in Earth-fixed axes with the Earth's rotation during the signal's flight), Earth
 // occultation, antenna gain, C/N0 with optional fading, and, for the signals above the C/N0 floor, a pseudorange
-// and a Doppler with thermal noise whose sigma follows C/N0. Deterministic for a seed: every satellite consumes
-// the same three normal deviates per epoch whether or not it is reported.
+// and a Doppler with thermal noise whose sigma follows C/N0. Deterministic for a seed: the deviates of satellite i
+// at epoch n are a pure function of (seed, n, i) (gnss/counter_normal.hpp), drawn only where they are used.
 //
 //   PR      = rho + c (b_rx - dt_sv) + I + eps_PR
 //   Doppler = -(f_carrier / c) (rho_dot + c (d_rx - dt_sv_dot)) + eps_D       (positive when approaching)
@@ -20,7 +20,8 @@
 #include "gnss/ephemeris_store.hpp"
 #include "gnss/ionosphere.hpp"
 #include "gnss/link_budget.hpp"
-#include "gnss/normal_rng.hpp"
+#include "gnss/counter_normal.hpp"
+#include "gnss/sat_state_interpolator.hpp"
 #include "gnss/tracking_noise.hpp"
 
 namespace sepnav {
@@ -36,6 +37,9 @@ struct MeasurementConfig {
     double fading_sigma_db = 0.0;   // log-normal fading, first-order Gauss-Markov in dB; 0 = off
     double fading_tau_s = 10.0;     // its correlation time
     bool report_unhealthy = false;  // unhealthy satellites are not tracked unless set
+    // Satellite truth states: cubic Hermite between ephemeris nodes this far apart (gnss/sat_state_interpolator.hpp,
+    // error below 3e-5 m at 20 s), or 0 for a direct ephemeris evaluation at every light-time solution.
+    double sat_state_node_step_s = SatStateInterpolator::kDefaultNodeStepS;
 };
 
 void validate(const MeasurementConfig& cfg);
@@ -108,13 +112,17 @@ private:
         int health;
         double fading_db = 0.0;
         double last_tau_s = 0.075;  // light time of the previous epoch: starts the next iteration near its root
+        double last_tau_rate = 0.0; // its rate (range rate / c): extrapolated to the new epoch's first guess
     };
-    SatelliteTruth truth_for(Sat& s, const ReceiverInput& in, double rx_height_m, double iono_fraction) const;
+    SatelliteTruth truth_for(Sat& s, SatStateInterpolator* interp, const ReceiverInput& in, double dt_s,
+                             double rx_height_m, double iono_fraction) const;
 
     const EphemerisStore& eph_;
     MeasurementConfig cfg_;
-    NormalRng rng_;
+    CounterNormal rng_;
+    std::uint64_t epoch_count_ = 0;  // measure() calls so far: the epoch index of the deviates
     std::vector<Sat> sats_;
+    std::vector<SatStateInterpolator> interp_;  // one per entry of sats_, empty when node step is 0
     bool have_last_ = false;
     GpsTime last_t_;
 };

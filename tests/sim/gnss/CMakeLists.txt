@@ -5,7 +5,8 @@ foreach(t
     test_gnss_ephemeris_gps
     test_gnss_ephemeris_glonass
     test_gnss_visibility_link
-    test_gnss_measurements)
+    test_gnss_measurements
+    test_gnss_sat_state_interpolation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
     sepnav_add_cmocka_test(NAME ${t} SOURCES ${t}.cpp LIBS sepnav_sim_gnss LABELS sim gnss)
     sepnav_cxx_warnings(${t})

@@ -14,7 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "gnss/constellation_glonass_nominal.hpp"
+#include "gnss/constellation_gps_nominal.hpp"
+#include "gnss/ephemeris_store.hpp"
 #include "gnss/input_error.hpp"
+#include <memory>
 
 #include <stdarg.h>
 #include <stddef.h>
@@ -27,6 +31,25 @@ extern "C" {
 namespace gnss_test {
 
 inline std::string data_path(const std::string& file) { return std::string(SEPNAV_GNSS_DATA_DIR) + "/" + file; }
+
+// Nominal GPS and GLONASS with drawn satellite clocks, and their ephemerides over [t0 + from_s, t0 + to_s].
+struct GnssWorld {
+    sepnav::Constellation gps, glo;
+    std::unique_ptr<sepnav::EphemerisStore> store;
+};
+
+inline GnssWorld make_world(const sepnav::GpsTime& t0, double from_s, double to_s, std::uint64_t gps_clock_seed,
+                            std::uint64_t glo_clock_seed, const sepnav::EphemerisStoreOptions& opt = {})
+{
+    GnssWorld x;
+    x.gps = sepnav::load_gps_nominal(data_path("gps-nominal-24-slots.csv"));
+    sepnav::draw_satellite_clocks(x.gps, gps_clock_seed);
+    x.glo = sepnav::make_glonass_nominal();
+    sepnav::draw_satellite_clocks(x.glo, glo_clock_seed);
+    x.store = std::make_unique<sepnav::EphemerisStore>(x.gps, x.glo, sepnav::gps_add_s(t0, from_s),
+                                                       sepnav::gps_add_s(t0, to_s), opt);
+    return x;
+}
 
 // Runs f, which must throw GnssInputError whose message contains every one of `parts`.
 inline void expect_input_error(const std::function<void()>& f, std::initializer_list<std::string> parts)

@@ -21,23 +21,14 @@ namespace {
 
 const GpsTime kT0{2366, 200000.0};
 
-struct Fixture {
-    Constellation gps, glo;
-    std::unique_ptr<EphemerisStore> store;
-};
+using Fixture = gnss_test::GnssWorld;
 
 const Fixture& fixture()
 {
     static Fixture f = [] {
-        Fixture x;
-        x.gps = load_gps_nominal(data_path("gps-nominal-24-slots.csv"));
-        draw_satellite_clocks(x.gps, 7);
-        x.glo = make_glonass_nominal();
-        draw_satellite_clocks(x.glo, 8);
         EphemerisStoreOptions opt;
         opt.glonass.tau_gps_s = 3e-8;
-        x.store = std::make_unique<EphemerisStore>(x.gps, x.glo, gps_add_s(kT0, -600.0), gps_add_s(kT0, 6000.0), opt);
-        return x;
+        return gnss_test::make_world(kT0, -600.0, 6000.0, 7, 8, opt);
     }();
     return f;
 }
