@@ -19,6 +19,9 @@ struct CampaignConfig {
     double cone_sat_node_step_s = 300.0;  // the navigation satellites' states, likewise
     double delta_c_grid_step_deg = 1.0;  // grid of the P(A | delta_c) table
     double hot_s = 30.0, warm_s = 90.0, cold_s = 180.0;  // paper: "hot", "warm", "cold" continuity
+    // The assessor's Ceres cross-check on every Nth epoch of a SIL trial (0: off, the default: trials.csv keeps
+    // only the fsw's outcomes, and the reference costs as much as the fsw; `sepnav sil` runs it every 30th).
+    int sil_reference_every = 0;
     bool modes_given = false;  // the scenario set one of them: the SIL's fsw then uses the same thresholds
 };
 

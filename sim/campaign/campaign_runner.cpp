@@ -342,6 +342,7 @@ CampaignResult run_campaign(const CampaignOptions& opt)
     ro.timeout_s = sil.lockstep_timeout_s;
     ro.full_threshold_m = sil.full_threshold_m;
     ro.limited_threshold_m = sil.limited_threshold_m;
+    ro.reference_every = cc.sil_reference_every;
 
     std::mutex mu;
     std::condition_variable cv;

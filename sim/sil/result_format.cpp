@@ -54,6 +54,10 @@ std::string result_to_text(const trial_result_t& r)
             s += line;
         }
     }
+    if (r.reference_fixes <= 0) {
+        s += "  Ceres reference: no fixes (off, or no epoch with 4 or more measurements on its schedule)\n";
+        return s;
+    }
     std::snprintf(line, sizeof line,
                   "  Ceres reference: %lld fixes, error RMS %.2f m (max %.2f m); fsw full fix minus reference RMS "
                   "%.3f m (max %.3f m) over %lld epochs\n",
