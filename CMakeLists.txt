@@ -51,3 +51,9 @@ if(SEPNAV_BUILD_TESTS)
     endif()
   endforeach()
 endif()
+
+# libFuzzer targets of the UBX decoder, the target application and the NMEA reader (`make fuzz`, clang only).
+option(SEPNAV_FUZZ "Build the libFuzzer targets in tests/hil/fuzz (clang, -fsanitize=fuzzer)" OFF)
+if(SEPNAV_FUZZ)
+  add_subdirectory(tests/hil/fuzz ${CMAKE_BINARY_DIR}/fuzz)
+endif()

@@ -11,14 +11,15 @@ JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 PREFIX  ?= /usr/local
 TARGET  ?= host
 
-# Debian packages: toolchains (host, Cortex-M, armhf, big-endian MIPS), qemu, libraries, tools.
+# Debian packages: toolchains (host, Cortex-M, armhf, big-endian MIPS, clang 14 with the libFuzzer and sanitizer
+# runtimes of libclang-rt-14-dev for the fuzz targets), qemu, libraries, tools.
 APT_PACKAGES := build-essential cmake ninja-build pkg-config git ca-certificates xz-utils \
   libeigen3-dev libceres-dev libcmocka-dev libglib2.0-dev libglib2.0-0 \
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev \
   gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi \
   gcc-arm-linux-gnueabihf libc6-dev-armhf-cross gcc-mips-linux-gnu libc6-dev-mips-cross qemu-user \
   valgrind gcovr python3 python3-venv python3-dev iproute2 util-linux dpkg-dev procps \
-  openmpi-bin libopenmpi-dev
+  openmpi-bin libopenmpi-dev clang libclang-rt-14-dev
 
 # Debian's own python (the venv must not depend on a pyenv or a user's interpreter).
 SYS_PYTHON := $(firstword $(wildcard /usr/bin/python3) python3)
@@ -30,10 +31,10 @@ export PATH := $(VENV)/bin:$(PATH)
 CMAKE_HOST_ARGS = -G Ninja -DSEPNAV_LCM_PREFIX=$(LCM_PREFIX) -DPython3_EXECUTABLE=$(PY)
 
 .PHONY: setup setup-apt setup-venv all test test-c test-py run run-sil cross test-cross sanitize coverage bench \
-        install clean distclean help
+        install clean distclean help fuzz fuzz-build
 
 help:
-	@echo "make setup | all | test | run | cross | test-cross | sanitize | coverage | bench | install PREFIX=... | clean"
+	@echo "make setup | all | test | run | cross | test-cross | sanitize | coverage | fuzz [FUZZ_SECONDS=N] | bench | install PREFIX=... | clean"
 
 # --------------------------------------------------------------------------------------------- setup
 setup: setup-apt setup-venv
@@ -70,10 +71,11 @@ $(BUILD)/build.ninja: CMakeLists.txt | setup
 all: setup $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: all
+test: all fuzz-build
 	@set -o pipefail; rc=0; \
 	(cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900) || rc=1; \
 	$(MAKE) --no-print-directory test-py || rc=1; \
+	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=$(TEST_FUZZ_SECONDS) || rc=1; \
 	exit $$rc
 
 test-py: setup
@@ -84,6 +86,24 @@ run: all
 
 run-sil: all
 	PYTHONPATH=$(PYPATH) SEPNAV_BUILD=$(BUILD) $(ROOT)/tools/run_sil_trial.sh $(BUILD)
+
+# --------------------------------------------------------------------------------------------- fuzz
+# libFuzzer targets (tests/hil/fuzz) in their own clang tree: the flight module, codecs and application built with
+# -fsanitize=fuzzer-no-link,address,undefined, the targets linked with -fsanitize=fuzzer. `make fuzz FUZZ_SECONDS=N`
+# runs both for N s each (side by side) from the corpus in the repository; new inputs and crash reproducers go to
+# build/fuzz/out, never into the repository. `make test` runs them for TEST_FUZZ_SECONDS.
+FUZZ_SECONDS      ?= 300
+TEST_FUZZ_SECONDS ?= 60
+FUZZ_BUILD        := $(BUILD)/fuzz
+FUZZ_FLAGS        := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+fuzz-build: setup
+	@[ -f $(FUZZ_BUILD)/build.ninja ] || cmake -S $(ROOT) -B $(FUZZ_BUILD) -G Ninja -DCMAKE_C_COMPILER=clang \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEPNAV_FSW_ONLY=ON -DSEPNAV_BUILD_TESTS=OFF -DSEPNAV_FUZZ=ON \
+	  -DCMAKE_C_FLAGS="$(FUZZ_FLAGS)" >/dev/null
+	cmake --build $(FUZZ_BUILD) -j $(JOBS)
+
+fuzz: fuzz-build
+	$(ROOT)/tests/hil/fuzz/run_fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 # --------------------------------------------------------------------------------------------- cross
 CMOCKA_VER := 1.1.5

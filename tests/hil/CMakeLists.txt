@@ -26,27 +26,15 @@ if(NOT SEPNAV_FSW_ONLY)
   set_tests_properties(hil_sil_run_via_hil PROPERTIES TIMEOUT 600 LABELS "hil;sil" RUN_SERIAL TRUE)
 endif()
 
-if(NOT SEPNAV_FSW_ONLY)
-  # Fuzz targets for the UBX decoder (and the target application behind it) and the NMEA reader/parser: libFuzzer
-  # under clang (-fsanitize=fuzzer), otherwise the portable driver (tests/hil/fuzz/fuzz_driver.c). ctest runs each
-  # for SEPNAV_FUZZ_SECONDS from the corpus in tests/hil/fuzz/corpus; `make sanitize` runs them under ASan+UBSan.
-  set(SEPNAV_FUZZ_SECONDS 30 CACHE STRING "Time each fuzz target runs under ctest, s")
-  include(CheckCCompilerFlag)
-  set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=fuzzer)
-  check_c_compiler_flag(-fsanitize=fuzzer SEPNAV_HAVE_LIBFUZZER)
-  unset(CMAKE_REQUIRED_LINK_OPTIONS)
+# The fuzz targets' corpus replayed once per input by a plain driver (tests/hil/fuzz/replay_driver.c): host GCC and,
+# in `make test-cross`, qemu-arm and qemu-mips (big-endian). The libFuzzer runs themselves are `make fuzz` (clang
+# tree build/fuzz, tests/hil/fuzz/CMakeLists.txt), which `make test` runs for TEST_FUZZ_SECONDS.
+if(TARGET sepnav_fsw_app AND NOT SEPNAV_BAREMETAL)
   foreach(t ubx nmea)
-    if(SEPNAV_HAVE_LIBFUZZER)
-      add_executable(fuzz_${t} fuzz/fuzz_${t}.c)
-      target_compile_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
-      target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
-    else()
-      add_executable(fuzz_${t} fuzz/fuzz_${t}.c fuzz/fuzz_driver.c)
-    endif()
-    target_link_libraries(fuzz_${t} PRIVATE sepnav_fsw_app)
-    set_target_properties(fuzz_${t} PROPERTIES C_STANDARD 99 RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
-    add_test(NAME hil_fuzz_${t} COMMAND fuzz_${t} -max_total_time=${SEPNAV_FUZZ_SECONDS} -seed=1
-             ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${t})
-    set_tests_properties(hil_fuzz_${t} PROPERTIES TIMEOUT 300 LABELS "hil;fuzz")
+    add_executable(replay_fuzz_${t} fuzz/fuzz_${t}.c fuzz/replay_driver.c)
+    target_link_libraries(replay_fuzz_${t} PRIVATE sepnav_fsw_app)
+    set_target_properties(replay_fuzz_${t} PROPERTIES C_STANDARD 99 RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+    add_test(NAME hil_fuzz_replay_${t} COMMAND replay_fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${t})
+    set_tests_properties(hil_fuzz_replay_${t} PROPERTIES TIMEOUT 300 LABELS "hil;fuzz")
   endforeach()
 endif()

@@ -1,6 +1,6 @@
 /* Fuzz target: arbitrary bytes through the UBX parser (three buffer sizes), every decoder on every frame and on the
- * raw input as a payload, and the whole target application (fsw core included). libFuzzer entry point; built with
- * -fsanitize=fuzzer under clang, or with fuzz_driver.c (corpus replay + mutation for a bounded time) otherwise. */
+ * raw input as a payload, and the whole target application (fsw core included). libFuzzer entry point: built with
+ * -fsanitize=fuzzer,address,undefined by clang (`make fuzz`), and with replay_driver.c (corpus replay) by GCC. */
 #include <stddef.h>
 #include <stdint.h>
 #include <string.h>
