@@ -31,7 +31,7 @@ export PATH := $(VENV)/bin:$(PATH)
 CMAKE_HOST_ARGS = -G Ninja -DSEPNAV_LCM_PREFIX=$(LCM_PREFIX) -DPython3_EXECUTABLE=$(PY)
 
 .PHONY: setup setup-apt setup-venv all test test-c test-py run run-sil cross test-cross sanitize coverage bench \
-        install clean distclean help fuzz fuzz-build
+        install clean distclean help fuzz fuzz-build cross-board-m7
 
 help:
 	@echo "make setup | all | test | run | cross | test-cross | sanitize | coverage | fuzz [FUZZ_SECONDS=N] | bench | install PREFIX=... | clean"
@@ -135,8 +135,17 @@ cross-%: setup
 	  -DCMAKE_BUILD_TYPE=MinSizeRel -DSEPNAV_FSW_ONLY=ON -DSEPNAV_BUILD_TESTS=$$tests $$extra >/dev/null && \
 	cmake --build $(BUILD)/cross/$* -j $(JOBS)
 
+# The Cortex-M7 board image with its receiver's configuration (docs/hil.md, Budgets): one UBX-RXM-RAWX epoch holds
+# at most FSW_MAX_CHANNELS = 24 measurements (one per tracking channel of the core), so fsw_epoch_t is sized for 24.
+BOARD_M7_DEFINITIONS := FSW_MAX_OBS=24
+cross-board-m7: setup
+	cmake -S $(ROOT) -B $(BUILD)/cross/board-m7 -G Ninja -DCMAKE_TOOLCHAIN_FILE=$(ROOT)/cmake/toolchains/cortex-m7.cmake \
+	  -DCMAKE_BUILD_TYPE=MinSizeRel -DSEPNAV_FSW_ONLY=ON -DSEPNAV_BUILD_TESTS=OFF \
+	  -DSEPNAV_FSW_DEFINITIONS="$(BOARD_M7_DEFINITIONS)" >/dev/null && \
+	cmake --build $(BUILD)/cross/board-m7 -j $(JOBS) --target fsw_target_m7
+
 CROSS_TARGETS := cortex-m4f cortex-m7 armhf-linux
-cross: $(addprefix cross-,$(CROSS_TARGETS))
+cross: $(addprefix cross-,$(CROSS_TARGETS)) cross-board-m7
 	@$(ROOT)/tools/size_table.sh $(BUILD)/cross $(CROSS_TARGETS)
 
 test-cross: cross-armhf-linux cross-mips-linux

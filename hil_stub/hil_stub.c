@@ -5,7 +5,8 @@
  * Subscribes to the simulator's trials, ephemerides and measurements on LCM and writes them as UBX frames
  * (CFG-RST cold start per trial, MGA-INI-TIME_GNSS, MGA-GPS-EPH, MGA-GLO-EPH, MGA-GLO-TIMEOFFSET, RXM-RAWX) to a
  * pseudo-terminal it creates (its path printed on stdout) or to a serial device (raw 8N1), no faster than the baud
- * rate allows (10 bits a byte). Reads UBX-NAV-PVT + NAV-SAT + SEPNAV-FIX (and NMEA GGA/RMC/GSA, checked and counted)
+ * rate allows (10 bits a byte). Reads UBX-NAV-PVT + NAV-SAT + SEPNAV-FIX (and NMEA GGA/RMC/GSA/GSV, checked and counted; GSV and the
+ * NAV-SAT residuals checked against NAV-SAT and summarised)
  * back and publishes one nav_solution_t (and one channel_status_t) per answered epoch, echoing its utime, trial and
  * epoch. --max-meas N (default and
  * at most the target's FSW_APP_MAX_MEAS) keeps the N strongest measurements of an epoch, like an N-channel receiver. */
@@ -75,7 +76,10 @@ typedef struct stub {
     uint64_t channel_msgs, used_mismatch;
     /* counters */
     uint64_t trials, epochs_sent, gps_eph_sent, glo_eph_sent, encode_errors, solutions, unmatched, decode_errors;
-    uint64_t nmea_sentences[4], nmea_bad;
+    uint64_t nmea_sentences[FSW_NMEA_KIND_COUNT], nmea_bad;
+    uint64_t gsv_sentences[2], gsv_mismatch; /* GPGSV, GLGSV; sentences disagreeing with the NAV-SAT before them */
+    uint64_t res_n;                          /* NAV-SAT prRes of fix-group satellites: count, sum of squares, max */
+    double res_ss_m2, res_max_m;
     uint64_t latency_max_us, latency_sum_us;
     FILE *tap_out, *tap_in;
 } stub_t;
@@ -393,6 +397,41 @@ static void publish_fix(stub_t *s, const fsw_ubx_sepnav_fix_t *fx)
     p->used = 0;
 }
 
+/* A GSV sentence checked against the NAV-SAT of the same epoch (sent before it): satellites in view of its system,
+ * and each satellite's id, elevation/azimuth and SNR as NAV-SAT gives them. */
+static void on_gsv(stub_t *s, const char *body)
+{
+    fsw_nmea_gsv_t g;
+    const uint8_t gnss = body[1] == 'L' ? FSW_UBX_GNSS_GLONASS : FSW_UBX_GNSS_GPS;
+    unsigned j, seen = 0, ok = 1;
+    if (fsw_nmea_parse_gsv(body, &g) != FSW_NMEA_GSV) {
+        return;
+    }
+    s->gsv_sentences[gnss == FSW_UBX_GNSS_GLONASS]++;
+    if (!s->have_sat) {
+        s->gsv_mismatch++;
+        return;
+    }
+    for (j = 0; j < s->sat.num_svs; ++j) {
+        const fsw_ubx_nav_sat_sv_t *v = &s->sat.sv[j];
+        unsigned i;
+        if (v->gnss_id != gnss) {
+            continue;
+        }
+        i = seen++ - FSW_NMEA_GSV_SATS * (g.num - 1u);
+        if (i < g.n) {
+            const fsw_nmea_gsv_sat_t *a = &g.sat[i];
+            const int known = (v->flags & FSW_UBX_NAV_SAT_ORBIT_EPH) != 0u && v->elev_deg >= 0;
+            ok &= a->id == (gnss == FSW_UBX_GNSS_GLONASS ? v->sv_id + 64u : v->sv_id);
+            ok &= known ? (a->elev_deg == v->elev_deg && a->azim_deg == v->azim_deg) : a->elev_deg < 0;
+            ok &= (v->flags & 7u) == 4u ? a->snr_dbhz == (v->cno > 99u ? 99 : (int)v->cno) : a->snr_dbhz < 0;
+        }
+    }
+    if (!ok || seen != g.in_view) {
+        s->gsv_mismatch++;
+    }
+}
+
 static void on_serial_bytes(stub_t *s, const uint8_t *b, size_t n)
 {
     size_t i;
@@ -407,10 +446,13 @@ static void on_serial_bytes(stub_t *s, const uint8_t *b, size_t n)
         const int ubx_hunting = fsw_ubx_parser_idle(&s->rx) && b[i] != FSW_UBX_SYNC1;
         if (ubx_hunting && fsw_nmea_reader_push(&s->nmea, (char)b[i], &body)) {
             int k = fsw_nmea_parse(body, &s->nmea_fix);
-            if (k > 0 && k < 4) {
+            if (k > 0 && k < FSW_NMEA_KIND_COUNT) {
                 s->nmea_sentences[k]++;
             } else {
                 s->nmea_bad++;
+            }
+            if (k == FSW_NMEA_GSV) {
+                on_gsv(s, body);
             }
         }
         if (!fsw_ubx_parser_push(&s->rx, b[i], &f)) {
@@ -426,7 +468,16 @@ static void on_serial_bytes(stub_t *s, const uint8_t *b, size_t n)
             break;
         case FSW_UBX_MSG_NAV_SAT:
             if (fsw_ubx_nav_sat_decode(f.payload, f.len, &s->sat) == FSW_UBX_OK) {
+                unsigned j;
                 s->have_sat = 1;
+                for (j = 0; j < s->sat.num_svs; ++j) {
+                    if ((s->sat.sv[j].flags & FSW_UBX_NAV_SAT_ORBIT_EPH) != 0u) {
+                        const double r = 0.1 * (double)s->sat.sv[j].pr_res_dm;
+                        s->res_n++;
+                        s->res_ss_m2 += r * r;
+                        s->res_max_m = fabs(r) > s->res_max_m ? fabs(r) : s->res_max_m;
+                    }
+                }
             } else {
                 s->decode_errors++;
             }
@@ -605,7 +656,8 @@ int main(int argc, char **argv)
             "full), max queue %zu bytes, %llu bytes out, %llu bytes "
             "in; epoch round trip mean %.1f ms max %.1f ms; answers unmatched %llu, undecodable %llu; channel "
             "status %llu (svUsed mismatches %llu); ubx rejects "
-            "checksum %lu length %lu; NMEA GGA %llu RMC %llu GSA %llu bad %llu (checksum rejects %lu)\n",
+            "checksum %lu length %lu; NMEA GGA %llu RMC %llu GSA %llu bad %llu (checksum rejects %lu); GSV GP %llu "
+            "GL %llu (NAV-SAT mismatches %llu); NAV-SAT residuals %llu rms %.2f m max %.1f m\n",
             (unsigned long long)s.trials, (unsigned long long)s.epochs_sent, (unsigned long long)s.solutions,
             (unsigned long long)s.gps_eph_sent, (unsigned long long)s.glo_eph_sent,
             (unsigned long long)s.encode_errors, (unsigned long long)s.epochs_truncated, s.max_meas,
@@ -617,7 +669,9 @@ int main(int argc, char **argv)
             (unsigned long)s.rx.rejected[FSW_UBX_REJ_CHECKSUM], (unsigned long)s.rx.rejected[FSW_UBX_REJ_LENGTH],
             (unsigned long long)s.nmea_sentences[1], (unsigned long long)s.nmea_sentences[2],
             (unsigned long long)s.nmea_sentences[3], (unsigned long long)s.nmea_bad,
-            (unsigned long)s.nmea.rejected[FSW_NMEA_REJ_CHECKSUM]);
+            (unsigned long)s.nmea.rejected[FSW_NMEA_REJ_CHECKSUM], (unsigned long long)s.gsv_sentences[0],
+            (unsigned long long)s.gsv_sentences[1], (unsigned long long)s.gsv_mismatch,
+            (unsigned long long)s.res_n, s.res_n ? sqrt(s.res_ss_m2 / (double)s.res_n) : 0.0, s.res_max_m);
     sepnav_trial_t_unsubscribe(s.lcm, sub_trial);
     sepnav_gps_ephemeris_t_unsubscribe(s.lcm, sub_gps);
     sepnav_glonass_ephemeris_t_unsubscribe(s.lcm, sub_glo);

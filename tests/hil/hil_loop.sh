@@ -71,6 +71,8 @@ pass=$((pass + $(grep -c '^ok' "$tmp/cmp.txt"))); fail=$((fail + $(grep -c '^FAI
 check "hil_stub reported no encode errors" 'grep -q " 0 encode errors" "$tmp/stub.err"'
 check "hil_stub read NMEA sentences with valid checksums" 'grep -Eq "NMEA GGA [1-9][0-9]* RMC [1-9][0-9]* GSA [1-9][0-9]* bad 0 \(checksum rejects 0\)" "$tmp/stub.err"'
 check "NAV-SAT channel status each epoch, svUsed agreeing with SEPNAV-FIX" 'grep -Eq "channel status [1-9][0-9]* \(svUsed mismatches 0\)" "$tmp/stub.err"'
+check "GPGSV and GLGSV each epoch, agreeing with NAV-SAT (in view, ids, elevation/azimuth, SNR)" 'grep -Eq "GSV GP [1-9][0-9]* GL [1-9][0-9]* \(NAV-SAT mismatches 0\)" "$tmp/stub.err"'
+check "NAV-SAT residuals of the fix group present, RMS below 20 m" 'sed -nE "s/.*NAV-SAT residuals ([0-9]+) rms ([0-9.]+) m.*/\1 \2/p" "$tmp/stub.err" | awk "{ ok = (\$1 > 0 && \$2 < 20) } END { exit !ok }"'
 check "the target dropped nothing" 'grep -q "dropped unknown 0 decode 0 no-time 0 eph 0 epoch 0 output 0" "$tmp/target.err"'
 echo "$pass passed, $fail failed"
 [ $fail = 0 ]

@@ -1,4 +1,4 @@
-/* NMEA 0183 GGA/RMC/GSA: exact formatting (fields, units, hemispheres), checksums, the reader's rejects and the
+/* NMEA 0183 GGA/RMC/GSA/GSV: exact formatting (fields, units, hemispheres), checksums, the reader's rejects and the
  * parser's round trip. */
 #include <stdarg.h>
 #include <stddef.h>
@@ -225,6 +225,145 @@ static void test_writer_refuses_bad_values(void **state)
     assert_int_equal(fsw_nmea_write_gsa(&f, s, sizeof s), 0);
 }
 
+static fsw_nmea_gsv_t gsv(const char *talker, unsigned total, unsigned num, unsigned in_view)
+{
+    fsw_nmea_gsv_t g;
+    memset(&g, 0, sizeof g);
+    g.talker[0] = talker[0];
+    g.talker[1] = talker[1];
+    g.total = (uint8_t)total;
+    g.num = (uint8_t)num;
+    g.in_view = (uint8_t)in_view;
+    return g;
+}
+
+static void add_sat(fsw_nmea_gsv_t *g, unsigned id, int el, int az, int snr)
+{
+    fsw_nmea_gsv_sat_t *v = &g->sat[g->n++];
+    v->id = (uint8_t)id;
+    v->elev_deg = (int8_t)el;
+    v->azim_deg = (int16_t)az;
+    v->snr_dbhz = (int8_t)snr;
+}
+
+static void test_gsv_exact_text(void **state)
+{
+    char out[100];
+    fsw_nmea_gsv_t g = gsv("GP", 2, 1, 8);
+    (void)state;
+    /* the GSV example of the NMEA references (checksum 75) */
+    add_sat(&g, 1, 40, 83, 46);
+    add_sat(&g, 2, 17, 308, 41);
+    add_sat(&g, 12, 7, 344, 39);
+    add_sat(&g, 14, 22, 228, 45);
+    assert_true(fsw_nmea_write_gsv(&g, out, sizeof out) > 0u);
+    assert_string_equal(out, "$GPGSV,2,1,08,01,40,083,46,02,17,308,41,12,07,344,39,14,22,228,45*75\r\n");
+    /* the last sentence of the set: unknown direction and no SNR are empty fields; the field limits */
+    g = gsv("GP", 2, 2, 8);
+    add_sat(&g, 15, 5, 1, -1);
+    add_sat(&g, 16, -1, -1, 31);
+    add_sat(&g, 20, 90, 359, 99);
+    add_sat(&g, 32, 0, 0, 0);
+    assert_true(fsw_nmea_write_gsv(&g, out, sizeof out) > 0u);
+    assert_string_equal(out, "$GPGSV,2,2,08,15,05,001,,16,,,31,20,90,359,99,32,00,000,00*41\r\n");
+    /* GLONASS ids are slot + 64; a short last sentence */
+    g = gsv("GL", 2, 2, 5);
+    add_sat(&g, 88, -1, -1, 27);
+    assert_true(fsw_nmea_write_gsv(&g, out, sizeof out) > 0u);
+    assert_string_equal(out, "$GLGSV,2,2,05,88,,,27*65\r\n");
+    /* nothing in view: one sentence */
+    assert_int_equal(fsw_nmea_gsv_sentences(0), 1);
+    g = gsv("GP", 1, 1, 0);
+    assert_true(fsw_nmea_write_gsv(&g, out, sizeof out) > 0u);
+    assert_string_equal(out, "$GPGSV,1,1,00*79\r\n");
+    assert_int_equal(fsw_nmea_gsv_sentences(4), 1);
+    assert_int_equal(fsw_nmea_gsv_sentences(5), 2);
+    assert_int_equal(fsw_nmea_gsv_sentences(24), 6);
+    assert_int_equal(fsw_nmea_gsv_sentences(36), 9);
+    assert_int_equal(fsw_nmea_gsv_sentences(37), 0);
+}
+
+static void test_gsv_refuses_inconsistent_sets(void **state)
+{
+    char out[100];
+    fsw_nmea_gsv_t g;
+    (void)state;
+    g = gsv("GP", 1, 1, 8); /* 8 in view need 2 sentences */
+    assert_int_equal(fsw_nmea_write_gsv(&g, out, sizeof out), 0);
+    g = gsv("GP", 2, 3, 8); /* number beyond the total */
+    assert_int_equal(fsw_nmea_write_gsv(&g, out, sizeof out), 0);
+    g = gsv("GP", 2, 2, 8); /* the last sentence must carry the 4 left */
+    add_sat(&g, 1, 10, 10, 40);
+    assert_int_equal(fsw_nmea_write_gsv(&g, out, sizeof out), 0);
+    g = gsv("G1", 1, 1, 1);
+    add_sat(&g, 1, 10, 10, 40);
+    assert_int_equal(fsw_nmea_write_gsv(&g, out, sizeof out), 0);
+    g = gsv("GP", 1, 1, 1);
+    add_sat(&g, 1, 91, 10, 40); /* elevation above 90 */
+    assert_int_equal(fsw_nmea_write_gsv(&g, out, sizeof out), 0);
+    g.sat[0].elev_deg = 10;
+    g.sat[0].azim_deg = 360;
+    assert_int_equal(fsw_nmea_write_gsv(&g, out, sizeof out), 0);
+    g.sat[0].azim_deg = 10;
+    g.sat[0].snr_dbhz = 100;
+    assert_int_equal(fsw_nmea_write_gsv(&g, out, sizeof out), 0);
+    g.sat[0].snr_dbhz = 40;
+    g.sat[0].id = 0;
+    assert_int_equal(fsw_nmea_write_gsv(&g, out, sizeof out), 0);
+    g.sat[0].id = 1;
+    assert_int_equal(fsw_nmea_write_gsv(&g, out, 20), 0); /* does not fit */
+    assert_true(fsw_nmea_write_gsv(&g, out, sizeof out) > 0u);
+}
+
+static void test_gsv_round_trip_and_parser_rejects(void **state)
+{
+    char out[100];
+    fsw_nmea_reader_t r;
+    const char *body = NULL;
+    fsw_nmea_gsv_t g = gsv("GL", 3, 2, 10), h;
+    fsw_nmea_fix_t f, f0;
+    (void)state;
+    add_sat(&g, 65, 3, 45, 33);
+    add_sat(&g, 70, -1, -1, -1);
+    add_sat(&g, 88, 89, 270, 50);
+    add_sat(&g, 71, 0, 359, -1);
+    assert_true(fsw_nmea_write_gsv(&g, out, sizeof out) > 0u);
+    fsw_nmea_reader_init(&r);
+    assert_int_equal(feed(&r, out, &body), 1);
+    memset(&f, 0, sizeof f);
+    f.hour = 7;
+    f0 = f;
+    assert_int_equal(fsw_nmea_parse(body, &f), FSW_NMEA_GSV);
+    assert_memory_equal(&f, &f0, sizeof f); /* the fix fields are left alone */
+    assert_int_equal(fsw_nmea_parse_gsv(body, &h), FSW_NMEA_GSV);
+    assert_string_equal(h.talker, "GL");
+    assert_int_equal(h.total, 3);
+    assert_int_equal(h.num, 2);
+    assert_int_equal(h.in_view, 10);
+    assert_int_equal(h.n, 4);
+    assert_memory_equal(h.sat, g.sat, sizeof g.sat);
+    /* NMEA 4.10 adds a signal id after the satellites: accepted */
+    assert_int_equal(fsw_nmea_parse_gsv("GPGSV,1,1,01,07,10,100,40,1", &h), FSW_NMEA_GSV);
+    assert_int_equal(h.n, 1);
+    assert_int_equal(h.sat[0].azim_deg, 100);
+    assert_int_equal(fsw_nmea_parse_gsv("GPGSV,1,1,00", &h), FSW_NMEA_GSV);
+    assert_int_equal(h.n, 0);
+    /* malformed */
+    assert_int_equal(fsw_nmea_parse_gsv("GPGGA,1,1,00", &h), FSW_NMEA_UNKNOWN);
+    assert_int_equal(fsw_nmea_parse_gsv("GPGSV,1,1,05", &h), -1);                   /* 5 need 2 sentences */
+    assert_int_equal(fsw_nmea_parse_gsv("GPGSV,2,3,05", &h), -1);                   /* number beyond total */
+    assert_int_equal(fsw_nmea_parse_gsv("GPGSV,0,0,00", &h), -1);
+    assert_int_equal(fsw_nmea_parse_gsv("GPGSV,1,1,01,07,10,100", &h), -1);         /* fields missing */
+    assert_int_equal(fsw_nmea_parse_gsv("GPGSV,1,1,01,07,10,100,40,1,2", &h), -1);  /* too many */
+    assert_int_equal(fsw_nmea_parse_gsv("GPGSV,1,1,01,07,91,100,40", &h), -1);      /* elevation */
+    assert_int_equal(fsw_nmea_parse_gsv("GPGSV,1,1,01,07,10,360,40", &h), -1);      /* azimuth */
+    assert_int_equal(fsw_nmea_parse_gsv("GPGSV,1,1,01,07,10,,40", &h), -1);         /* half a direction */
+    assert_int_equal(fsw_nmea_parse_gsv("GPGSV,1,1,01,,10,100,40", &h), -1);        /* no id */
+    assert_int_equal(fsw_nmea_parse_gsv("GPGSV,1,1,01,07,10,100,4.5", &h), -1);     /* not an integer */
+    assert_int_equal(fsw_nmea_parse_gsv("G1GSV,1,1,00", &h), -1);
+    assert_int_equal(fsw_nmea_parse("GPGSV,1,1,05", &f), -1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -235,6 +374,9 @@ int main(void)
         cmocka_unit_test(test_reader_rejects),
         cmocka_unit_test(test_parser_rejects_malformed_fields),
         cmocka_unit_test(test_writer_refuses_bad_values),
+        cmocka_unit_test(test_gsv_exact_text),
+        cmocka_unit_test(test_gsv_refuses_inconsistent_sets),
+        cmocka_unit_test(test_gsv_round_trip_and_parser_rejects),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,6 +1,7 @@
 /* The target application end to end in one process, on a fake HAL: UBX bytes in (cold start, time, quantized
  * MGA-GPS-EPH ephemerides, RAWX epochs of a LEO receiver, with garbage and arbitrary chunking), NAV-PVT,
- * NAV-SAT, SEPNAV-FIX and NMEA out, one answer per epoch; the decoded fix agrees with the truth. Portable: runs under
+ * NAV-SAT, SEPNAV-FIX and NMEA (GGA, RMC, GSA, GPGSV/GLGSV) out, one answer per epoch; the decoded fix agrees with
+ * the truth, NAV-SAT residuals are at the ephemeris quantization, GSV repeats NAV-SAT. Portable: runs under
  * qemu-mips (big-endian), where the whole UBX path is exercised with the opposite host byte order. */
 #include <stdarg.h>
 #include <stddef.h>
@@ -85,6 +86,9 @@ static void feed_chunked(void)
 
 typedef struct answers {
     int pvt, sat, fix, gga, rmc, gsa, fixes;
+    int gsv[2], gsv_sets[2]; /* GPGSV, GLGSV sentences, and sets (sentence 1 of n) */
+    int res;                 /* NAV-SAT residuals of fix-group satellites */
+    int worst_res_dm;
     double worst_err_m;
     double last_tow;
 } answers_t;
@@ -112,6 +116,32 @@ static void parse_output(const tn_world_t *w, answers_t *a)
             a->gga += k == FSW_NMEA_GGA;
             a->rmc += k == FSW_NMEA_RMC;
             a->gsa += k == FSW_NMEA_GSA;
+            if (k == FSW_NMEA_GSV) {
+                /* after the NAV-SAT of its epoch: the same satellites of its system, in NAV-SAT's order */
+                fsw_nmea_gsv_t g;
+                const int glo = body[1] == 'L';
+                unsigned j, seen = 0, q;
+                assert_int_equal(fsw_nmea_parse_gsv(body, &g), FSW_NMEA_GSV);
+                a->gsv[glo]++;
+                a->gsv_sets[glo] += g.num == 1u;
+                for (j = 0; j < sat.num_svs; ++j) {
+                    if ((sat.sv[j].gnss_id == FSW_UBX_GNSS_GLONASS) != glo) {
+                        continue;
+                    }
+                    q = seen++ - 4u * (g.num - 1u);
+                    if (q < g.n) {
+                        assert_int_equal(g.sat[q].id, glo ? sat.sv[j].sv_id + 64u : sat.sv[j].sv_id);
+                        if ((sat.sv[j].flags & FSW_UBX_NAV_SAT_ORBIT_EPH) != 0u && sat.sv[j].elev_deg >= 0) {
+                            assert_int_equal(g.sat[q].elev_deg, sat.sv[j].elev_deg);
+                            assert_int_equal(g.sat[q].azim_deg, sat.sv[j].azim_deg);
+                        } else {
+                            assert_int_equal(g.sat[q].elev_deg, -1);
+                        }
+                        assert_int_equal(g.sat[q].snr_dbhz, (sat.sv[j].flags & 7u) == 4u ? (int)sat.sv[j].cno : -1);
+                    }
+                }
+                assert_int_equal(g.in_view, seen);
+            }
         }
         if (!fsw_ubx_parser_push(&p, g_out[i], &f)) {
             continue;
@@ -124,6 +154,16 @@ static void parse_output(const tn_world_t *w, answers_t *a)
             assert_int_equal(fsw_ubx_nav_sat_decode(f.payload, f.len, &sat), FSW_UBX_OK);
             assert_int_equal(sat.itow_ms, pvt.itow_ms);
             a->sat++;
+            {
+                unsigned j;
+                for (j = 0; j < sat.num_svs; ++j) {
+                    if ((sat.sv[j].flags & FSW_UBX_NAV_SAT_ORBIT_EPH) != 0u) {
+                        const int r = sat.sv[j].pr_res_dm < 0 ? -sat.sv[j].pr_res_dm : sat.sv[j].pr_res_dm;
+                        a->res++;
+                        a->worst_res_dm = r > a->worst_res_dm ? r : a->worst_res_dm;
+                    }
+                }
+            }
         } else if (fsw_ubx_classify(&f) == FSW_UBX_MSG_SEPNAV_FIX) {
             fsw_ubx_sepnav_fix_t fx;
             int used = 0;
@@ -218,8 +258,16 @@ static void test_app_loop_with_quantized_ephemerides(void **state)
     assert_int_equal(a.gga, 45);
     assert_int_equal(a.rmc, 45);
     assert_int_equal(a.gsa, 45);
+    assert_int_equal(a.gsv_sets[0], 45); /* one GPGSV set an epoch (24 channels: up to 6 sentences) */
+    assert_int_equal(a.gsv_sets[1], 45); /* and one GLGSV set, "$GLGSV,1,1,00": this world is GPS only */
+    assert_int_equal(a.gsv[1], 45);
+    assert_true(a.gsv[0] > 45);
     assert_true(a.fixes >= 10);
-    print_message("target app: %d fixes of 45 epochs, worst error %.3f m\n", a.fixes, a.worst_err_m);
+    print_message("target app: %d fixes of 45 epochs, worst error %.3f m; %d NAV-SAT residuals, worst %.1f m; %d "
+                  "GPGSV\n", a.fixes, a.worst_err_m, a.res, 0.1 * a.worst_res_dm, a.gsv[0]);
+    /* noise-free pseudoranges: residuals are the ephemeris quantization (decimetres at most) */
+    assert_true(a.res >= 4 * a.fixes);
+    assert_true(a.worst_res_dm <= 10);
     /* noise-free pseudoranges; what remains is the ephemeris quantization (cm) and the 1e-7 deg / mm output grid */
     assert_true(a.worst_err_m < 1.0);
     assert_true(fabs(a.last_tow - (TN_TOE + 44.0)) < 1.0);

@@ -11,6 +11,7 @@
 #include "fsw/fsw_ephemeris.h"
 #include "fsw_target/fsw_ubx.h"
 #include "fsw_target/fsw_ubx_msg.h"
+#include "fsw_target/fsw_nmea_fix.h"
 
 #define GPS_PI 3.1415926535898
 
@@ -756,6 +757,121 @@ static void test_nav_sat_round_trip(void **state)
     assert_int_equal(fsw_ubx_nav_sat_decode(out + 6, (uint16_t)(n - 8), &d), FSW_UBX_E_TYPE);
 }
 
+/* Light-time range with the Earth's rotation, iterated to convergence: the test's own model of prRes. */
+static double sagnac_range(const double s[3], const double x[3])
+{
+    double r = 2.0e7;
+    int k;
+    for (k = 0; k < 6; ++k) {
+        const double th = 7.2921151467e-5 * r / 299792458.0;
+        const double d[3] = {cos(th) * s[0] + sin(th) * s[1] - x[0], -sin(th) * s[0] + cos(th) * s[1] - x[1],
+                             s[2] - x[2]};
+        r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    }
+    return r;
+}
+
+static void test_nav_sat_residuals_and_gsv(void **state)
+{
+    fsw_nav_output_t o = make_output();
+    fsw_gps_time_t t = {2345, 345678.25};
+    static fsw_ubx_nav_sat_t m, d;
+    static uint8_t out2[512];
+    fsw_nmea_gsv_t g;
+    size_t n, n2;
+    int i;
+    const struct { int8_t sys; int16_t prn; double pos[3]; double extra_m; int16_t want_dm; } sv[5] = {
+        {FSW_SYS_GPS, 3, {0.0, 0.0, 26560.0e3}, 12.34, 123},          /* on the axis: no Sagnac term */
+        {FSW_SYS_GLONASS, 24, {0.0, 0.0, -19100.0e3}, -3.21, -32},     /* GLONASS: isb in the model */
+        {FSW_SYS_GPS, 30, {20000.0e3, 10000.0e3, 10000.0e3}, 0.26, 3}, /* off the axis: Sagnac ~ 10 m */
+        {FSW_SYS_GPS, 5, {-15000.0e3, 15000.0e3, 15000.0e3}, 5000.0, 32767}, /* clamped */
+        {FSW_SYS_GPS, 7, {15000.0e3, -15000.0e3, 15000.0e3}, -5000.0, -32767},
+    };
+    (void)state;
+    o.pos_ecef_m[0] = 0.0;
+    o.pos_ecef_m[1] = 0.0;
+    o.pos_ecef_m[2] = 6871.0e3;
+    o.clock_bias_m = 1234.5;
+    o.isb_m = -7.5;
+    o.num_channels = 7;
+    o.num_sats = 5;
+    for (i = 0; i < 5; ++i) {
+        o.channels[i].system = sv[i].sys;
+        o.channels[i].prn = sv[i].prn;
+        o.channels[i].state = FSW_CH_TRACKING;
+        o.channels[i].cn0_dbhz = 40.0f + (float)i;
+        o.sats[i].system = sv[i].sys;
+        o.sats[i].prn = sv[i].prn;
+        memcpy(o.sats[i].pos_m, sv[i].pos, sizeof sv[i].pos);
+        o.sats[i].pr_m = sagnac_range(sv[i].pos, o.pos_ecef_m) + o.clock_bias_m +
+                         (sv[i].sys == FSW_SYS_GLONASS ? o.isb_m : 0.0) + sv[i].extra_m;
+    }
+    o.channels[5].system = FSW_SYS_GPS; /* tracked, not in the fix group: no residual, no direction */
+    o.channels[5].prn = 9;
+    o.channels[5].state = FSW_CH_ACQUIRING;
+    o.channels[5].cn0_dbhz = 30.0f;
+    o.channels[6].system = FSW_SYS_GLONASS;
+    o.channels[6].prn = 2;
+    o.channels[6].state = FSW_CH_TRACKING;
+    o.channels[6].cn0_dbhz = 120.0f; /* above the GSV field: 99 */
+    assert_int_equal(fsw_ubx_nav_sat_from_output(&o, t, &m), FSW_UBX_OK);
+    assert_int_equal(m.num_svs, 7);
+    for (i = 0; i < 5; ++i) {
+        assert_int_equal(m.sv[i].pr_res_dm, sv[i].want_dm);
+        assert_true((m.sv[i].flags & FSW_UBX_NAV_SAT_ORBIT_EPH) != 0u);
+    }
+    assert_int_equal(m.sv[0].elev_deg, 90);
+    assert_int_equal(m.sv[1].elev_deg, -90);
+    assert_int_equal(m.sv[5].pr_res_dm, 0);
+    assert_int_equal(m.sv[5].flags & FSW_UBX_NAV_SAT_ORBIT_EPH, 0u);
+    /* no fix: no residuals */
+    o.status = FSW_E_TOO_FEW_SATS;
+    assert_int_equal(fsw_ubx_nav_sat_from_output(&o, t, &d), FSW_UBX_OK);
+    assert_int_equal(d.sv[0].pr_res_dm, 0);
+    assert_int_equal(d.sv[0].flags & FSW_UBX_NAV_SAT_ORBIT_EPH, 0u);
+    o.status = FSW_OK;
+    /* the direct encoder writes the same frame as from_output + encode; it needs room for every channel */
+    assert_int_equal(fsw_ubx_nav_sat_encode(&m, out, sizeof out, &n), FSW_UBX_OK);
+    assert_int_equal(fsw_ubx_nav_sat_encode_output(&o, t, out2, sizeof out2, &n2), FSW_UBX_OK);
+    assert_int_equal(n2, n);
+    assert_memory_equal(out2, out, n);
+    assert_int_equal(fsw_ubx_nav_sat_encode_output(&o, t, out2, 8 + 8 + 12 * FSW_MAX_CHANNELS - 1, &n2),
+                     FSW_UBX_E_SPACE);
+    assert_int_equal(fsw_ubx_nav_sat_encode_output(NULL, t, out2, sizeof out2, &n2), FSW_UBX_E_NULL);
+    /* round trip: residuals survive the wire (I2, 0.1 m) */
+    assert_int_equal(fsw_ubx_nav_sat_decode(out + 6, (uint16_t)(n - 8), &d), FSW_UBX_OK);
+    assert_int_equal(d.sv[3].pr_res_dm, 32767);
+    assert_int_equal(d.sv[4].pr_res_dm, -32767);
+    assert_int_equal(d.sv[1].pr_res_dm, -32);
+    /* GSV from the same output: GPS 3, 30, 5, 7, 9 (two sentences), GLONASS 24 + 64, 2 + 64 */
+    assert_int_equal(fsw_nmea_gsv_from_output(&o, FSW_UBX_GNSS_GPS, 1, &g), 1);
+    assert_string_equal(g.talker, "GP");
+    assert_int_equal(g.total, 2);
+    assert_int_equal(g.in_view, 5);
+    assert_int_equal(g.n, 4);
+    assert_int_equal(g.sat[0].id, 3);
+    assert_int_equal(g.sat[0].elev_deg, 90);
+    assert_int_equal(g.sat[0].snr_dbhz, 40);
+    assert_int_equal(fsw_nmea_gsv_from_output(&o, FSW_UBX_GNSS_GPS, 2, &g), 1);
+    assert_int_equal(g.n, 1);
+    assert_int_equal(g.sat[0].id, 9);
+    assert_int_equal(g.sat[0].elev_deg, -1); /* not in the fix group */
+    assert_int_equal(g.sat[0].snr_dbhz, -1); /* acquiring: no SNR */
+    assert_int_equal(fsw_nmea_gsv_from_output(&o, FSW_UBX_GNSS_GPS, 3, &g), 0);
+    assert_int_equal(fsw_nmea_gsv_from_output(&o, FSW_UBX_GNSS_GLONASS, 1, &g), 1);
+    assert_string_equal(g.talker, "GL");
+    assert_int_equal(g.total, 1);
+    assert_int_equal(g.n, 2);
+    assert_int_equal(g.sat[0].id, 88);
+    assert_int_equal(g.sat[0].elev_deg, -1); /* below the horizon: the field cannot carry it */
+    assert_int_equal(g.sat[1].id, 66);
+    assert_int_equal(g.sat[1].snr_dbhz, 99);
+    o.num_channels = 0;
+    assert_int_equal(fsw_nmea_gsv_from_output(&o, FSW_UBX_GNSS_GLONASS, 1, &g), 1);
+    assert_int_equal(g.in_view, 0);
+    assert_int_equal(g.n, 0);
+}
+
 static void test_status_strings(void **state)
 {
     int s;
@@ -785,6 +901,7 @@ int main(void)
         cmocka_unit_test(test_nav_pvt_round_trip_to_ecef),
         cmocka_unit_test(test_sepnav_fix_round_trip),
         cmocka_unit_test(test_nav_sat_round_trip),
+        cmocka_unit_test(test_nav_sat_residuals_and_gsv),
         cmocka_unit_test(test_status_strings),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1,4 +1,4 @@
-/* Target navigation loop: UBX in -> fsw core -> NAV-PVT, SEPNAV-FIX, NMEA out (see fsw_app.h). */
+/* Target navigation loop: UBX in -> fsw core -> NAV-PVT, NAV-SAT, SEPNAV-FIX, NMEA out (see fsw_app.h). */
 #include "fsw_target/fsw_app.h"
 
 #include <string.h>
@@ -20,7 +20,7 @@ fsw_status_t fsw_app_init(fsw_app_t *app, const fsw_nav_config_t *cfg, int leap_
     if (s != FSW_OK) {
         return s;
     }
-    fsw_ubx_parser_init(&app->rx, app->rx_buf, (uint16_t)sizeof app->rx_buf);
+    fsw_ubx_parser_init(&app->rx, app->buf, (uint16_t)sizeof app->buf);
     app->leap_s = (int8_t)leap_s;
     return FSW_OK;
 }
@@ -32,47 +32,56 @@ static void send(fsw_app_t *app, const uint8_t *b, size_t n)
     }
 }
 
+static void send_nmea(fsw_app_t *app, size_t m)
+{
+    if (m == 0u) {
+        app->dropped[FSW_APP_DROP_OUTPUT]++;
+    }
+    send(app, app->buf, m);
+}
+
+/* The answer goes out one message at a time through app->buf, which held the RAWX just decoded into app->epoch:
+ * NAV-PVT, NAV-SAT, GGA, RMC, GSA, GPGSV..., GLGSV..., SEPNAV-FIX. */
 static void answer_epoch(fsw_app_t *app)
 {
     fsw_ubx_nav_pvt_t pvt;
     fsw_ubx_sepnav_fix_t fix;
-    static fsw_ubx_nav_sat_t sat; /* 296 bytes: static keeps the stack small (one application instance) */
     fsw_nmea_fix_t nf;
     fsw_gps_time_t t;
     size_t n;
     t.week = app->epoch.week;
     t.tow_s = app->epoch.tow_s;
     if (fsw_ubx_nav_pvt_from_output(&app->out, t, app->leap_s, &pvt) != FSW_UBX_OK ||
-        fsw_ubx_nav_pvt_encode(&pvt, app->tx, sizeof app->tx, &n) != FSW_UBX_OK) {
+        fsw_ubx_nav_pvt_encode(&pvt, app->buf, sizeof app->buf, &n) != FSW_UBX_OK) {
         app->dropped[FSW_APP_DROP_OUTPUT]++;
         return;
     }
-    send(app, app->tx, n);
-    if (fsw_ubx_nav_sat_from_output(&app->out, t, &sat) == FSW_UBX_OK &&
-        fsw_ubx_nav_sat_encode(&sat, app->tx, sizeof app->tx, &n) == FSW_UBX_OK) {
-        send(app, app->tx, n);
-    } else {
-        app->dropped[FSW_APP_DROP_OUTPUT]++;
-    }
-    if (fsw_ubx_sepnav_fix_from_output(&app->out, t, &fix) == FSW_UBX_OK &&
-        fsw_ubx_sepnav_fix_encode(&fix, app->tx, sizeof app->tx, &n) == FSW_UBX_OK) {
-        send(app, app->tx, n);
+    send(app, app->buf, n);
+    if (fsw_ubx_nav_sat_encode_output(&app->out, t, app->buf, sizeof app->buf, &n) == FSW_UBX_OK) {
+        send(app, app->buf, n);
     } else {
         app->dropped[FSW_APP_DROP_OUTPUT]++;
     }
     fsw_nmea_fix_from_pvt(&app->out, &pvt, &nf);
+    send_nmea(app, fsw_nmea_write_gga(&nf, (char *)app->buf, sizeof app->buf));
+    send_nmea(app, fsw_nmea_write_rmc(&nf, (char *)app->buf, sizeof app->buf));
+    send_nmea(app, fsw_nmea_write_gsa(&nf, (char *)app->buf, sizeof app->buf));
     {
-        /* one sentence at a time through the 128-byte buffer (each at most 82 characters) */
-        size_t (*const writers[3])(const fsw_nmea_fix_t *, char *, size_t) = {fsw_nmea_write_gga, fsw_nmea_write_rmc,
-                                                                              fsw_nmea_write_gsa};
-        int k;
-        for (k = 0; k < 3; ++k) {
-            const size_t m = writers[k](&nf, (char *)app->tx, sizeof app->tx);
-            if (m == 0u) {
-                app->dropped[FSW_APP_DROP_OUTPUT]++;
+        static const uint8_t gnss[2] = {FSW_UBX_GNSS_GPS, FSW_UBX_GNSS_GLONASS};
+        unsigned k, num;
+        for (k = 0u; k < 2u; ++k) {
+            fsw_nmea_gsv_t g;
+            for (num = 1u; fsw_nmea_gsv_from_output(&app->out, gnss[k], num, &g); ++num) {
+                send_nmea(app, fsw_nmea_write_gsv(&g, (char *)app->buf, sizeof app->buf));
             }
-            send(app, app->tx, m);
         }
+    }
+    /* SEPNAV-FIX last: the host takes it as the end of the answer (and may then send the next epoch) */
+    if (fsw_ubx_sepnav_fix_from_output(&app->out, t, &fix) == FSW_UBX_OK &&
+        fsw_ubx_sepnav_fix_encode(&fix, app->buf, sizeof app->buf, &n) == FSW_UBX_OK) {
+        send(app, app->buf, n);
+    } else {
+        app->dropped[FSW_APP_DROP_OUTPUT]++;
     }
     app->epochs_out++;
 }

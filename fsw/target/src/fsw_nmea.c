@@ -237,6 +237,65 @@ size_t fsw_nmea_write_gsa(const fsw_nmea_fix_t *f, char *out, size_t cap)
     return finish(&w);
 }
 
+unsigned fsw_nmea_gsv_sentences(unsigned in_view)
+{
+    const unsigned k = in_view == 0u ? 1u : (in_view + FSW_NMEA_GSV_SATS - 1u) / FSW_NMEA_GSV_SATS;
+    return k <= FSW_NMEA_GSV_MAX_SENTENCES ? k : 0u;
+}
+
+static int talker_ok(const char *t)
+{
+    return t[0] >= 'A' && t[0] <= 'Z' && t[1] >= 'A' && t[1] <= 'Z';
+}
+
+/* The satellites sentence num of total carries for in_view in the set: 4 for all but the last. */
+static unsigned gsv_count(unsigned num, unsigned in_view)
+{
+    const unsigned before = FSW_NMEA_GSV_SATS * (num - 1u);
+    const unsigned left = in_view > before ? in_view - before : 0u;
+    return left < FSW_NMEA_GSV_SATS ? left : FSW_NMEA_GSV_SATS;
+}
+
+size_t fsw_nmea_write_gsv(const fsw_nmea_gsv_t *g, char *out, size_t cap)
+{
+    wr_t w;
+    unsigned i;
+    if (g == NULL || !talker_ok(g->talker) || g->in_view > 99u || fsw_nmea_gsv_sentences(g->in_view) != g->total ||
+        g->num < 1u || g->num > g->total || g->n != gsv_count(g->num, g->in_view) ||
+        !start(&w, out, cap, "$")) {
+        return 0u;
+    }
+    put_c(&w, g->talker[0]);
+    put_c(&w, g->talker[1]);
+    put_s(&w, "GSV,");
+    put_u(&w, g->total, 1u);
+    put_c(&w, ',');
+    put_u(&w, g->num, 1u);
+    put_c(&w, ',');
+    put_u(&w, g->in_view, 2u);
+    for (i = 0u; i < g->n; ++i) {
+        const fsw_nmea_gsv_sat_t *v = &g->sat[i];
+        if (v->id < 1u || v->elev_deg > 90 || v->azim_deg > 359 || v->snr_dbhz > 99) {
+            return 0u;
+        }
+        put_c(&w, ',');
+        put_u(&w, v->id, 2u);
+        put_c(&w, ',');
+        if (v->elev_deg >= 0 && v->azim_deg >= 0) {
+            put_u(&w, (uint32_t)v->elev_deg, 2u);
+            put_c(&w, ',');
+            put_u(&w, (uint32_t)v->azim_deg, 3u);
+        } else {
+            put_c(&w, ',');
+        }
+        put_c(&w, ',');
+        if (v->snr_dbhz >= 0) {
+            put_u(&w, (uint32_t)v->snr_dbhz, 2u);
+        }
+    }
+    return finish(&w);
+}
+
 /* ------------------------------------------------------------------------------------------ reader */
 
 enum { R_HUNT = 0, R_BODY, R_CK1, R_CK2, R_CR, R_LF };
@@ -516,5 +575,74 @@ int fsw_nmea_parse(const char *body, fsw_nmea_fix_t *f)
         *f = t;
         return FSW_NMEA_GSA;
     }
+    if (memcmp(a + 2, "GSV", 3) == 0) {
+        fsw_nmea_gsv_t g;
+        return fsw_nmea_parse_gsv(body, &g);
+    }
     return FSW_NMEA_UNKNOWN;
+}
+
+/* An optional integer field in lo..hi: *v = -1 when empty; 0 when malformed. */
+static int opt_int(const char *s, size_t n, double lo, double hi, int *v)
+{
+    double x;
+    if (n == 0u) {
+        *v = -1;
+        return 1;
+    }
+    if (!num(s, n, &x) || x < lo || x > hi || x != floor(x)) {
+        return 0;
+    }
+    *v = (int)x;
+    return 1;
+}
+
+int fsw_nmea_parse_gsv(const char *body, fsw_nmea_gsv_t *g)
+{
+    const char *a;
+    size_t an, nf = 1u;
+    unsigned i;
+    int v[3];
+    fsw_nmea_gsv_t t;
+    if (body == NULL || g == NULL || !field(body, 0u, &a, &an) || an != 5u || memcmp(a + 2, "GSV", 3) != 0) {
+        return FSW_NMEA_UNKNOWN;
+    }
+    memset(&t, 0, sizeof t);
+    t.talker[0] = a[0];
+    t.talker[1] = a[1];
+    for (a = body; *a != '\0'; ++a) {
+        nf += *a == ',';
+    }
+    if (!talker_ok(t.talker) || !field(body, 1u, &a, &an) || !opt_int(a, an, 1.0, 9.0, &v[0]) || v[0] < 0 ||
+        !field(body, 2u, &a, &an) || !opt_int(a, an, 1.0, 9.0, &v[1]) || v[1] < 0 || v[1] > v[0] ||
+        !field(body, 3u, &a, &an) || !opt_int(a, an, 0.0, 99.0, &v[2]) || v[2] < 0) {
+        return -1;
+    }
+    t.total = (uint8_t)v[0];
+    t.num = (uint8_t)v[1];
+    t.in_view = (uint8_t)v[2];
+    if (fsw_nmea_gsv_sentences(t.in_view) != t.total) {
+        return -1;
+    }
+    t.n = (uint8_t)gsv_count(t.num, t.in_view);
+    /* address + 3 + 4 per satellite, and optionally the NMEA 4.10 signal id */
+    if (nf != 4u + 4u * t.n && nf != 5u + 4u * t.n) {
+        return -1;
+    }
+    for (i = 0u; i < t.n; ++i) {
+        fsw_nmea_gsv_sat_t *s = &t.sat[i];
+        int id, el, az, snr;
+        if (!field(body, 4u + 4u * i, &a, &an) || !opt_int(a, an, 1.0, 255.0, &id) || id < 0 ||
+            !field(body, 5u + 4u * i, &a, &an) || !opt_int(a, an, 0.0, 90.0, &el) ||
+            !field(body, 6u + 4u * i, &a, &an) || !opt_int(a, an, 0.0, 359.0, &az) ||
+            !field(body, 7u + 4u * i, &a, &an) || !opt_int(a, an, 0.0, 99.0, &snr) || (el < 0) != (az < 0)) {
+            return -1;
+        }
+        s->id = (uint8_t)id;
+        s->elev_deg = (int8_t)el;
+        s->azim_deg = (int16_t)az;
+        s->snr_dbhz = (int8_t)snr;
+    }
+    *g = t;
+    return FSW_NMEA_GSV;
 }

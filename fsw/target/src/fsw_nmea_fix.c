@@ -35,3 +35,31 @@ void fsw_nmea_fix_from_pvt(const fsw_nav_output_t *o, const fsw_ubx_nav_pvt_t *p
         f->prn[f->num_prn++] = (uint8_t)(o->used_system[i] == FSW_SYS_GLONASS ? o->used_prn[i] + 64 : o->used_prn[i]);
     }
 }
+
+int fsw_nmea_gsv_from_output(const fsw_nav_output_t *o, uint8_t gnss_id, unsigned num, fsw_nmea_gsv_t *g)
+{
+    unsigned in_view = 0u;
+    int c;
+    memset(g, 0, sizeof *g);
+    g->talker[0] = 'G';
+    g->talker[1] = gnss_id == FSW_UBX_GNSS_GLONASS ? 'L' : 'P';
+    for (c = 0; c < o->num_channels && c < FSW_MAX_CHANNELS; ++c) {
+        fsw_ubx_nav_sat_sv_t sv;
+        if (!fsw_ubx_nav_sat_sv_from_output(o, c, &sv) || sv.gnss_id != gnss_id) {
+            continue;
+        }
+        if (in_view >= FSW_NMEA_GSV_SATS * (num - 1u) && g->n < FSW_NMEA_GSV_SATS) {
+            fsw_nmea_gsv_sat_t *s = &g->sat[g->n++];
+            const int known = (sv.flags & FSW_UBX_NAV_SAT_ORBIT_EPH) != 0u && sv.elev_deg >= 0;
+            s->id = (uint8_t)(gnss_id == FSW_UBX_GNSS_GLONASS ? sv.sv_id + 64u : sv.sv_id);
+            s->elev_deg = (int8_t)(known ? sv.elev_deg : -1);
+            s->azim_deg = (int16_t)(known ? sv.azim_deg : -1);
+            s->snr_dbhz = (int8_t)((sv.flags & 7u) == 4u ? (sv.cno > 99u ? 99 : (int)sv.cno) : -1);
+        }
+        in_view++;
+    }
+    g->in_view = (uint8_t)(in_view > 99u ? 99u : in_view);
+    g->total = (uint8_t)fsw_nmea_gsv_sentences(in_view);
+    g->num = (uint8_t)num;
+    return num >= 1u && g->total != 0u && num <= g->total;
+}

@@ -943,11 +943,88 @@ static uint32_t itow_of(fsw_gps_time_t t)
     return (uint32_t)(itow >= 604800000.0 ? 604799999.0 : itow);
 }
 
+/* Pseudorange residual of a fix-group satellite against the solution: the least squares' model without the
+ * atmosphere (pr = |R3(we tau) s - x| + b + [GLONASS] isb, tau = range / c, two light-time passes as in fsw_lsq.c).
+ * Its own small code here: the core does not expose per-satellite residuals. */
+static double pr_residual(const fsw_nav_output_t *o, const fsw_lsq_sat_t *ls)
+{
+    double r, d[3];
+    int pass;
+    d[0] = ls->pos_m[0] - o->pos_ecef_m[0];
+    d[1] = ls->pos_m[1] - o->pos_ecef_m[1];
+    d[2] = ls->pos_m[2] - o->pos_ecef_m[2];
+    r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    for (pass = 0; pass < 2; ++pass) {
+        const double th = FSW_GPS_OMEGA_E * r / FSW_C_M_S, c = cos(th), sn = sin(th);
+        d[0] = c * ls->pos_m[0] + sn * ls->pos_m[1] - o->pos_ecef_m[0];
+        d[1] = -sn * ls->pos_m[0] + c * ls->pos_m[1] - o->pos_ecef_m[1];
+        r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    }
+    return ls->pr_m - r - o->clock_bias_m - (ls->system == FSW_SYS_GLONASS ? o->isb_m : 0.0);
+}
+
+int fsw_ubx_nav_sat_sv_from_output(const fsw_nav_output_t *o, int c, fsw_ubx_nav_sat_sv_t *sv)
+{
+    const fsw_channel_report_t *ch;
+    const int fix = o->status == FSW_OK && o->problem != FSW_PROBLEM_NONE;
+    int i, k;
+    uint32_t q;
+    int32_t cno;
+    if (c < 0 || c >= o->num_channels || c >= FSW_MAX_CHANNELS) {
+        return 0;
+    }
+    ch = &o->channels[c];
+    if (ch->prn <= 0 || ch->prn > 255 || (ch->system != FSW_SYS_GPS && ch->system != FSW_SYS_GLONASS)) {
+        return 0;
+    }
+    memset(sv, 0, sizeof *sv);
+    sv->gnss_id = ch->system == FSW_SYS_GLONASS ? FSW_UBX_GNSS_GLONASS : FSW_UBX_GNSS_GPS;
+    sv->sv_id = (uint8_t)ch->prn;
+    cno = is_fin((double)ch->cn0_dbhz) ? (int32_t)floor((double)ch->cn0_dbhz + 0.5) : 0;
+    sv->cno = (uint8_t)(cno < 0 ? 0 : (cno > 255 ? 255 : cno));
+    q = ch->state == FSW_CH_TRACKING ? 4u : (ch->state == FSW_CH_ACQUIRING ? 1u : (ch->state == FSW_CH_LOST ? 3u : 0u));
+    sv->flags = q;
+    for (i = 0; i < o->num_used && i < FSW_MAX_FIX_SATS; ++i) {
+        if (o->used_system[i] == ch->system && o->used_prn[i] == ch->prn) {
+            sv->flags |= FSW_UBX_NAV_SAT_SV_USED;
+        }
+    }
+    for (k = 0; fix && k < o->num_sats && k < FSW_MAX_FIX_SATS; ++k) {
+        const fsw_lsq_sat_t *ls = &o->sats[k];
+        if (ls->system == ch->system && ls->prn == ch->prn) {
+            /* topocentric direction of the satellite from the fix (ENU) */
+            double lat, lon, h, az, res;
+            const double d[3] = {ls->pos_m[0] - o->pos_ecef_m[0], ls->pos_m[1] - o->pos_ecef_m[1],
+                                 ls->pos_m[2] - o->pos_ecef_m[2]};
+            fsw_wgs84_ecef_to_geo(o->pos_ecef_m, &lat, &lon, &h);
+            {
+                const double sl = sin(lat), cl = cos(lat), so = sin(lon), co = cos(lon);
+                const double e = -so * d[0] + co * d[1];
+                const double nn = -sl * co * d[0] - sl * so * d[1] + cl * d[2];
+                const double u = cl * co * d[0] + cl * so * d[1] + sl * d[2];
+                const double el = atan2(u, sqrt(e * e + nn * nn)) * DEG_PER_RAD;
+                az = atan2(e, nn) * DEG_PER_RAD;
+                if (az < 0.0) {
+                    az += 360.0;
+                }
+                sv->elev_deg = (int8_t)floor(el + 0.5);
+                sv->azim_deg = (int16_t)((int)floor(az + 0.5) % 360);
+            }
+            res = pr_residual(o, ls) * 10.0; /* 0.1 m */
+            if (is_fin(res)) {
+                res = floor(res + 0.5);
+                sv->pr_res_dm = (int16_t)(res > 32767.0 ? 32767.0 : (res < -32767.0 ? -32767.0 : res));
+            }
+            sv->flags |= FSW_UBX_NAV_SAT_ORBIT_EPH;
+            break;
+        }
+    }
+    return 1;
+}
+
 fsw_ubx_status_t fsw_ubx_nav_sat_from_output(const fsw_nav_output_t *o, fsw_gps_time_t t, fsw_ubx_nav_sat_t *m)
 {
-    int c, i, k;
-    const int fix = o != NULL && o->status == FSW_OK && o->problem != FSW_PROBLEM_NONE;
-    double lat = 0.0, lon = 0.0, h = 0.0;
+    int c;
     if (o == NULL || m == NULL) {
         return FSW_UBX_E_NULL;
     }
@@ -956,52 +1033,21 @@ fsw_ubx_status_t fsw_ubx_nav_sat_from_output(const fsw_nav_output_t *o, fsw_gps_
     }
     memset(m, 0, sizeof *m);
     m->itow_ms = itow_of(t);
-    if (fix) {
-        fsw_wgs84_ecef_to_geo(o->pos_ecef_m, &lat, &lon, &h);
-    }
     for (c = 0; c < o->num_channels && c < FSW_MAX_CHANNELS; ++c) {
-        const fsw_channel_report_t *ch = &o->channels[c];
-        fsw_ubx_nav_sat_sv_t *sv;
-        uint32_t q;
-        int32_t cno;
-        if (ch->prn <= 0 || ch->prn > 255 || (ch->system != FSW_SYS_GPS && ch->system != FSW_SYS_GLONASS)) {
-            continue;
-        }
-        sv = &m->sv[m->num_svs++];
-        sv->gnss_id = ch->system == FSW_SYS_GLONASS ? FSW_UBX_GNSS_GLONASS : FSW_UBX_GNSS_GPS;
-        sv->sv_id = (uint8_t)ch->prn;
-        cno = is_fin((double)ch->cn0_dbhz) ? (int32_t)floor((double)ch->cn0_dbhz + 0.5) : 0;
-        sv->cno = (uint8_t)(cno < 0 ? 0 : (cno > 255 ? 255 : cno));
-        q = ch->state == FSW_CH_TRACKING ? 4u : (ch->state == FSW_CH_ACQUIRING ? 1u : (ch->state == FSW_CH_LOST ? 3u : 0u));
-        sv->flags = q;
-        for (i = 0; i < o->num_used && i < FSW_MAX_FIX_SATS; ++i) {
-            if (o->used_system[i] == ch->system && o->used_prn[i] == ch->prn) {
-                sv->flags |= 1u << 3; /* svUsed */
-            }
-        }
-        for (k = 0; fix && k < o->num_sats && k < FSW_MAX_FIX_SATS; ++k) {
-            const fsw_lsq_sat_t *ls = &o->sats[k];
-            if (ls->system == ch->system && ls->prn == ch->prn) {
-                /* topocentric direction of the satellite from the fix (ENU) */
-                const double d[3] = {ls->pos_m[0] - o->pos_ecef_m[0], ls->pos_m[1] - o->pos_ecef_m[1],
-                                     ls->pos_m[2] - o->pos_ecef_m[2]};
-                const double sl = sin(lat), cl = cos(lat), so = sin(lon), co = cos(lon);
-                const double e = -so * d[0] + co * d[1];
-                const double nn = -sl * co * d[0] - sl * so * d[1] + cl * d[2];
-                const double u = cl * co * d[0] + cl * so * d[1] + sl * d[2];
-                double az = atan2(e, nn) * DEG_PER_RAD;
-                const double el = atan2(u, sqrt(e * e + nn * nn)) * DEG_PER_RAD;
-                if (az < 0.0) {
-                    az += 360.0;
-                }
-                sv->elev_deg = (int8_t)floor(el + 0.5);
-                sv->azim_deg = (int16_t)((int)floor(az + 0.5) % 360);
-                sv->flags |= 1u << 8; /* orbitSource: ephemeris */
-                break;
-            }
-        }
+        m->num_svs = (uint8_t)(m->num_svs + fsw_ubx_nav_sat_sv_from_output(o, c, &m->sv[m->num_svs]));
     }
     return FSW_UBX_OK;
+}
+
+static void put_nav_sat_block(uint8_t *b, const fsw_ubx_nav_sat_sv_t *sv)
+{
+    b[0] = sv->gnss_id;
+    b[1] = sv->sv_id;
+    b[2] = sv->cno;
+    b[3] = (uint8_t)sv->elev_deg;
+    fsw_ubx_put_i2(b + 4, sv->azim_deg);
+    fsw_ubx_put_i2(b + 6, sv->pr_res_dm);
+    fsw_ubx_put_u4(b + 8, sv->flags);
 }
 
 fsw_ubx_status_t fsw_ubx_nav_sat_encode(const fsw_ubx_nav_sat_t *m, uint8_t *out, size_t cap, size_t *n)
@@ -1018,22 +1064,44 @@ fsw_ubx_status_t fsw_ubx_nav_sat_encode(const fsw_ubx_nav_sat_t *m, uint8_t *out
     len = FSW_UBX_NAV_SAT_HEADER + FSW_UBX_NAV_SAT_BLOCK * (size_t)m->num_svs;
     Q(out_check(out, cap, len, n));
     pl = out + 6;
-    memset(pl, 0, len);
+    memset(pl, 0, FSW_UBX_NAV_SAT_HEADER);
     fsw_ubx_put_u4(pl, m->itow_ms);
     pl[4] = 1u; /* version */
     pl[5] = m->num_svs;
     for (i = 0u; i < m->num_svs; ++i) {
-        uint8_t *b = pl + FSW_UBX_NAV_SAT_HEADER + FSW_UBX_NAV_SAT_BLOCK * i;
-        const fsw_ubx_nav_sat_sv_t *sv = &m->sv[i];
-        b[0] = sv->gnss_id;
-        b[1] = sv->sv_id;
-        b[2] = sv->cno;
-        b[3] = (uint8_t)sv->elev_deg;
-        fsw_ubx_put_i2(b + 4, sv->azim_deg);
-        fsw_ubx_put_i2(b + 6, sv->pr_res_dm);
-        fsw_ubx_put_u4(b + 8, sv->flags);
+        put_nav_sat_block(pl + FSW_UBX_NAV_SAT_HEADER + FSW_UBX_NAV_SAT_BLOCK * i, &m->sv[i]);
     }
     *n = fsw_ubx_frame_finish(out, FSW_UBX_CLS_NAV, FSW_UBX_ID_NAV_SAT, (uint16_t)len);
+    return FSW_UBX_OK;
+}
+
+fsw_ubx_status_t fsw_ubx_nav_sat_encode_output(const fsw_nav_output_t *o, fsw_gps_time_t t, uint8_t *out, size_t cap,
+                                               size_t *n)
+{
+    uint8_t *pl;
+    unsigned ns = 0u;
+    int c;
+    if (o == NULL) {
+        return FSW_UBX_E_NULL;
+    }
+    if (!ref_valid(t)) {
+        return FSW_UBX_E_RANGE;
+    }
+    /* room for every channel: the blocks are written before their number is known */
+    Q(out_check(out, cap, FSW_UBX_NAV_SAT_HEADER + FSW_UBX_NAV_SAT_BLOCK * (size_t)FSW_MAX_CHANNELS, n));
+    pl = out + 6;
+    memset(pl, 0, FSW_UBX_NAV_SAT_HEADER);
+    fsw_ubx_put_u4(pl, itow_of(t));
+    pl[4] = 1u; /* version */
+    for (c = 0; c < o->num_channels && c < FSW_MAX_CHANNELS; ++c) {
+        fsw_ubx_nav_sat_sv_t sv;
+        if (fsw_ubx_nav_sat_sv_from_output(o, c, &sv)) {
+            put_nav_sat_block(pl + FSW_UBX_NAV_SAT_HEADER + FSW_UBX_NAV_SAT_BLOCK * ns++, &sv);
+        }
+    }
+    pl[5] = (uint8_t)ns;
+    *n = fsw_ubx_frame_finish(out, FSW_UBX_CLS_NAV, FSW_UBX_ID_NAV_SAT,
+                              (uint16_t)(FSW_UBX_NAV_SAT_HEADER + FSW_UBX_NAV_SAT_BLOCK * ns));
     return FSW_UBX_OK;
 }
 

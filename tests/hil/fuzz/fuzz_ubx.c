@@ -105,7 +105,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         uint8_t rst[16];
         size_t n;
         (void)fsw_ubx_cfg_rst_encode(0xFFFFu, 2u, rst, sizeof rst, &n);
-        fsw_ubx_parser_init(&app.rx, app.rx_buf, (uint16_t)sizeof app.rx_buf);
+        fsw_ubx_parser_init(&app.rx, app.buf, (uint16_t)sizeof app.buf);
         fsw_app_feed(&app, rst, n);
     }
     fsw_app_feed(&app, data, size);

@@ -1,6 +1,6 @@
 /* The target application: UBX bytes in (UBX-MGA-INI-TIME_GNSS, -MGA-GPS-EPH, -MGA-GLO-EPH, -MGA-GLO-TIMEOFFSET,
  * -RXM-RAWX, CFG-RST cold start) -> the fsw core -> per measurement epoch UBX-NAV-PVT, NAV-SAT, SEPNAV-FIX and NMEA
- * GGA, RMC, GSA out.
+ * GGA, RMC, GSA, GPGSV and GLGSV out.
  * Portable C99 on the HAL (fsw_hal.h); all state in one caller-owned struct; no allocation. */
 #ifndef FSW_APP_H
 #define FSW_APP_H
@@ -16,11 +16,18 @@
 extern "C" {
 #endif
 
-/* Largest frame accepted: a RAWX of FSW_APP_MAX_MEAS measurements (longer frames: FSW_UBX_REJ_LENGTH). */
-#define FSW_APP_MAX_MEAS 32u
+/* Largest RAWX accepted: FSW_APP_MAX_MEAS measurements (longer frames: FSW_UBX_REJ_LENGTH), by default what one
+ * fsw_epoch_t holds (FSW_MAX_OBS), at most 32. A board sets FSW_MAX_OBS (SEPNAV_FSW_DEFINITIONS) to its receiver's
+ * epoch, which sizes both. */
+#ifndef FSW_APP_MAX_MEAS
+#define FSW_APP_MAX_MEAS (FSW_MAX_OBS < 32 ? FSW_MAX_OBS : 32)
+#endif
 #define FSW_APP_RX_CAP (FSW_UBX_RAWX_HEADER + FSW_UBX_RAWX_BLOCK * FSW_APP_MAX_MEAS)
 /* one output message at a time: NAV-SAT 8 + 8 + 12 x FSW_MAX_CHANNELS (304), NAV-PVT 100, SEPNAV-FIX <= 72, NMEA 82 */
 #define FSW_APP_TX_CAP (FSW_UBX_OVERHEAD + FSW_UBX_NAV_SAT_HEADER + FSW_UBX_NAV_SAT_BLOCK * FSW_MAX_CHANNELS)
+/* The answer to a RAWX is written into the buffer that held the RAWX (dead once decoded into the epoch): one
+ * buffer, the larger of the two. */
+#define FSW_APP_BUF_CAP (FSW_APP_RX_CAP > FSW_APP_TX_CAP ? FSW_APP_RX_CAP : FSW_APP_TX_CAP)
 
 /* Why a well-framed message was not used; fsw_app_t.dropped counts each. */
 typedef enum fsw_app_drop {
@@ -36,14 +43,13 @@ typedef enum fsw_app_drop {
 typedef struct fsw_app {
     fsw_nav_state_t nav;
     fsw_ubx_parser_t rx;
-    uint8_t rx_buf[FSW_APP_RX_CAP];
+    uint8_t buf[FSW_APP_BUF_CAP]; /* the frame being received; the answer being sent */
     fsw_epoch_t epoch;
     fsw_nav_output_t out;
     fsw_gps_time_t time;  /* latest INI-TIME or RAWX time */
     uint8_t has_time;
     int8_t leap_s;        /* GPS - UTC for GLONASS tb and UTC output; from RAWX once received */
     double tau_gps_s;     /* from MGA-GLO-TIMEOFFSET */
-    uint8_t tx[FSW_APP_TX_CAP];
     uint32_t msgs[16];    /* handled messages by fsw_ubx_msg_kind_t */
     uint32_t dropped[FSW_APP_DROP_COUNT];
     uint32_t epochs_out;  /* epochs answered */

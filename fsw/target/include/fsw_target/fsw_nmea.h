@@ -1,5 +1,5 @@
-/* NMEA 0183 (version 4.10 field layout) output sentences GGA, RMC and GSA with the talker "GN" (multi-GNSS), and a
- * checksum-verifying sentence reader. Checksum: XOR of every character between '$' and '*', two upper-case hex
+/* NMEA 0183 (version 4.10 field layout) output sentences GGA, RMC and GSA with the talker "GN" (multi-GNSS), GSV per
+ * system ("GP", "GL"), and a checksum-verifying sentence reader. Checksum: XOR of every character between '$' and '*', two upper-case hex
  * digits. Sentences are at most 82 characters including "\r\n" (NMEA 0183 section 5.3). No stdio, no allocation. */
 #ifndef FSW_NMEA_H
 #define FSW_NMEA_H
@@ -37,6 +37,37 @@ size_t fsw_nmea_write_gga(const fsw_nmea_fix_t *f, char *out, size_t cap);
 size_t fsw_nmea_write_rmc(const fsw_nmea_fix_t *f, char *out, size_t cap);
 size_t fsw_nmea_write_gsa(const fsw_nmea_fix_t *f, char *out, size_t cap);
 
+/* GSV (satellites in view), one talker per system: "GP" GPS, "GL" GLONASS. Each sentence carries the number of
+ * sentences of the set (1..9), its own number (1..total), the satellites in view of the system (0..99) and up to
+ * four satellites: NMEA id (GPS PRN, GLONASS slot + 64), elevation 0..90 deg, azimuth 0..359 deg true, SNR (C/N0)
+ * 0..99 dB-Hz. An unknown elevation/azimuth (< 0, e.g. a satellite below the horizon of a spacecraft, which the
+ * 0..90 field cannot carry) or SNR (not tracking) is an empty field. The pre-4.10 layout: no trailing signal id
+ * (the reader accepts it). A set of 0 satellites is the one sentence "$GPGSV,1,1,00". */
+#define FSW_NMEA_GSV_SATS 4u
+#define FSW_NMEA_GSV_MAX_SENTENCES 9u
+typedef struct fsw_nmea_gsv_sat {
+    uint8_t id;
+    int8_t elev_deg; /* -1: unknown */
+    int16_t azim_deg; /* -1: unknown */
+    int8_t snr_dbhz; /* -1: not tracking */
+} fsw_nmea_gsv_sat_t;
+
+typedef struct fsw_nmea_gsv {
+    char talker[3];  /* "GP", "GL" (NUL-terminated) */
+    uint8_t total, num, in_view;
+    uint8_t n;       /* satellites in this sentence */
+    fsw_nmea_gsv_sat_t sat[FSW_NMEA_GSV_SATS];
+} fsw_nmea_gsv_t;
+
+/* Sentences a set of in_view satellites needs: ceil(in_view / 4), at least 1; 0 when above 36 (9 sentences). */
+unsigned fsw_nmea_gsv_sentences(unsigned in_view);
+/* One GSV sentence; 0 when it does not fit, or the talker is not two letters, total not 1..9, num not 1..total, n
+ * above 4 or above what the set leaves for this sentence, a field out of range. */
+size_t fsw_nmea_write_gsv(const fsw_nmea_gsv_t *g, char *out, size_t cap);
+/* A GSV body (as from the reader): fills g and returns FSW_NMEA_GSV, or -1 when malformed, FSW_NMEA_UNKNOWN when not
+ * a GSV. */
+int fsw_nmea_parse_gsv(const char *body, fsw_nmea_gsv_t *g);
+
 /* XOR checksum of the characters of s[0..n). */
 uint8_t fsw_nmea_checksum(const char *s, size_t n);
 
@@ -65,11 +96,14 @@ typedef enum fsw_nmea_kind {
     FSW_NMEA_UNKNOWN = 0,
     FSW_NMEA_GGA,
     FSW_NMEA_RMC,
-    FSW_NMEA_GSA
+    FSW_NMEA_GSA,
+    FSW_NMEA_GSV,
+    FSW_NMEA_KIND_COUNT
 } fsw_nmea_kind_t;
 
 /* Parses a sentence body (as from the reader) and updates the fields of f that it carries. Returns the kind, or
- * FSW_NMEA_UNKNOWN for another sentence, or -1 for a malformed one of a known kind (f then unchanged). */
+ * FSW_NMEA_UNKNOWN for another sentence, or -1 for a malformed one of a known kind (f then unchanged). A GSV is
+ * checked (fsw_nmea_parse_gsv) and leaves f unchanged. */
 int fsw_nmea_parse(const char *body, fsw_nmea_fix_t *f);
 
 #ifdef __cplusplus

@@ -15,6 +15,12 @@ extern "C" {
 /* DOPs that are not finite or not below 99.9 are reported as 99.9 (the largest value the fields carry). */
 void fsw_nmea_fix_from_pvt(const fsw_nav_output_t *o, const fsw_ubx_nav_pvt_t *pvt, fsw_nmea_fix_t *f);
 
+/* Sentence num (1-based) of the GSV set of one system (gnss_id FSW_UBX_GNSS_GPS -> "GP", FSW_UBX_GNSS_GLONASS ->
+ * "GL"): the channels NAV-SAT reports for that system, in channel order, with NAV-SAT's elevation/azimuth (known for
+ * the fix group after a fix) and C/N0 as SNR while tracking. Returns 1 and fills g, or 0 when the set has no
+ * sentence num (or more satellites than nine sentences carry). */
+int fsw_nmea_gsv_from_output(const fsw_nav_output_t *o, uint8_t gnss_id, unsigned num, fsw_nmea_gsv_t *g);
+
 #ifdef __cplusplus
 }
 #endif

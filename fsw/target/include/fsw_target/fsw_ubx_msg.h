@@ -165,7 +165,11 @@ void fsw_ubx_nav_pvt_to_ecef(const fsw_ubx_nav_pvt_t *m, double pos_m[3], double
 /* ---- UBX-NAV-SAT (0x01 0x35), version 1: 8 + 12 numSvs bytes. One block per receiver channel in use. flags:
  * bits 0-2 qualityInd (0 idle, 1 searching, 3 unusable (lock lost), 4 code locked), bit 3 svUsed, bits 8-10
  * orbitSource (1: ephemeris, for the satellites of the fix group). elev/azim in whole degrees from the fix (0 when
- * there is none or the satellite is not in the fix group); prRes not computed (0). */
+ * there is none or the satellite is not in the fix group); prRes, 0.1 m, for the fix group after a fix: pseudorange
+ * minus the solution's model |R3(we tau) s - x| + b (+ isb for GLONASS), clamped to +-3276.7 m; 0 otherwise. The
+ * atmosphere is not in that model (off above 50 km, where the flight module leaves it out too). */
+#define FSW_UBX_NAV_SAT_SV_USED (1u << 3)
+#define FSW_UBX_NAV_SAT_ORBIT_EPH (1u << 8)
 typedef struct fsw_ubx_nav_sat_sv {
     uint8_t gnss_id, sv_id, cno;
     int8_t elev_deg;
@@ -183,6 +187,12 @@ typedef struct fsw_ubx_nav_sat {
 
 fsw_ubx_status_t fsw_ubx_nav_sat_from_output(const fsw_nav_output_t *out, fsw_gps_time_t t, fsw_ubx_nav_sat_t *m);
 fsw_ubx_status_t fsw_ubx_nav_sat_encode(const fsw_ubx_nav_sat_t *m, uint8_t *out, size_t cap, size_t *n);
+/* The block of channel c of out; 0 (sv untouched) when the channel has no GPS/GLONASS satellite. */
+int fsw_ubx_nav_sat_sv_from_output(const fsw_nav_output_t *out, int c, fsw_ubx_nav_sat_sv_t *sv);
+/* from_output + encode without the fsw_ubx_nav_sat_t in between (the onboard application's RAM): cap must hold
+ * the frame for FSW_MAX_CHANNELS blocks. */
+fsw_ubx_status_t fsw_ubx_nav_sat_encode_output(const fsw_nav_output_t *out, fsw_gps_time_t t, uint8_t *buf,
+                                               size_t cap, size_t *n);
 fsw_ubx_status_t fsw_ubx_nav_sat_decode(const uint8_t *pl, uint16_t len, fsw_ubx_nav_sat_t *m);
 
 /* ---- SEPNAV-FIX (0xE0 0x01, project-private): 40 + 2 numUsed bytes; see docs/hil.md for the layout. */

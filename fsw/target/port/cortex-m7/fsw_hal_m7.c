@@ -39,7 +39,23 @@
 #define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
 #define NVIC_ISER1 (*(volatile uint32_t *)0xE000E104u)
 
-#define RING 1024u /* a power of two; 1 KiB holds 90 ms of input at 115200 baud */
+/* Receive ring sized from the baud rate: the input of FSW_M7_RX_HOLD_MS at FSW_M7_BAUD (10 bits a byte), rounded up
+ * to a power of two. The main loop reads the ring between frames; the longest it does not read while the host may
+ * be sending is one frame's processing (an ephemeris: microseconds; the fsw step after a RAWX: about 1-2 ms at
+ * 216 MHz), because the host sends an epoch's input only after the whole previous answer, which ends with
+ * SEPNAV-FIX (docs/hil.md). 20 ms is ten times that: 230 bytes at 115200 baud -> 256. */
+#ifndef FSW_M7_RX_HOLD_MS
+#define FSW_M7_RX_HOLD_MS 20u
+#endif
+#define RING_NEED ((FSW_M7_BAUD / 10u) * FSW_M7_RX_HOLD_MS / 1000u)
+#define RING                                                                                                          \
+    (RING_NEED <= 64u     ? 64u                                                                                      \
+     : RING_NEED <= 128u  ? 128u                                                                                     \
+     : RING_NEED <= 256u  ? 256u                                                                                     \
+     : RING_NEED <= 512u  ? 512u                                                                                     \
+     : RING_NEED <= 1024u ? 1024u                                                                                    \
+     : RING_NEED <= 2048u ? 2048u                                                                                    \
+                          : 4096u)
 
 static volatile uint8_t g_ring[RING];
 static volatile uint32_t g_head, g_tail; /* written by the interrupt / by the reader only */
