@@ -707,6 +707,14 @@ static int dec_sat(const uint8_t *pl, uint16_t len)
     return fsw_ubx_nav_sat_decode(pl, len, &m);
 }
 
+static void set_channel(fsw_nav_output_t *o, int c, int sys, int prn, int st, float cn0)
+{
+    o->channels[c].system = (int8_t)sys;
+    o->channels[c].prn = (int16_t)prn;
+    o->channels[c].state = (int8_t)st;
+    o->channels[c].cn0_dbhz = cn0;
+}
+
 static void test_nav_sat_round_trip(void **state)
 {
     fsw_nav_output_t o = make_output();
@@ -717,17 +725,9 @@ static void test_nav_sat_round_trip(void **state)
     int i;
     (void)state;
     o.num_channels = 4;
-    o.channels[0].system = FSW_SYS_GPS;
-    o.channels[0].prn = 3;
-    o.channels[0].state = FSW_CH_TRACKING;
-    o.channels[0].cn0_dbhz = 44.6f;
-    o.channels[1].system = FSW_SYS_GLONASS;
-    o.channels[1].prn = 24;
-    o.channels[1].state = FSW_CH_TRACKING;
-    o.channels[1].cn0_dbhz = 38.2f;
-    o.channels[2].system = FSW_SYS_GPS;
-    o.channels[2].prn = 30;
-    o.channels[2].state = FSW_CH_LOST;
+    set_channel(&o, 0, FSW_SYS_GPS, 3, FSW_CH_TRACKING, 44.6f);
+    set_channel(&o, 1, FSW_SYS_GLONASS, 24, FSW_CH_TRACKING, 38.2f);
+    set_channel(&o, 2, FSW_SYS_GPS, 30, FSW_CH_LOST, 0.0f);
     o.channels[3].system = FSW_SYS_NONE; /* idle channel: not reported */
     /* satellite 3 straight above the fix: elevation 90 */
     o.num_sats = 1;
@@ -796,24 +796,15 @@ static void test_nav_sat_residuals_and_gsv(void **state)
     o.num_channels = 7;
     o.num_sats = 5;
     for (i = 0; i < 5; ++i) {
-        o.channels[i].system = sv[i].sys;
-        o.channels[i].prn = sv[i].prn;
-        o.channels[i].state = FSW_CH_TRACKING;
-        o.channels[i].cn0_dbhz = 40.0f + (float)i;
+        set_channel(&o, i, sv[i].sys, sv[i].prn, FSW_CH_TRACKING, 40.0f + (float)i);
         o.sats[i].system = sv[i].sys;
         o.sats[i].prn = sv[i].prn;
         memcpy(o.sats[i].pos_m, sv[i].pos, sizeof sv[i].pos);
         o.sats[i].pr_m = sagnac_range(sv[i].pos, o.pos_ecef_m) + o.clock_bias_m +
                          (sv[i].sys == FSW_SYS_GLONASS ? o.isb_m : 0.0) + sv[i].extra_m;
     }
-    o.channels[5].system = FSW_SYS_GPS; /* tracked, not in the fix group: no residual, no direction */
-    o.channels[5].prn = 9;
-    o.channels[5].state = FSW_CH_ACQUIRING;
-    o.channels[5].cn0_dbhz = 30.0f;
-    o.channels[6].system = FSW_SYS_GLONASS;
-    o.channels[6].prn = 2;
-    o.channels[6].state = FSW_CH_TRACKING;
-    o.channels[6].cn0_dbhz = 120.0f; /* above the GSV field: 99 */
+    set_channel(&o, 5, FSW_SYS_GPS, 9, FSW_CH_ACQUIRING, 30.0f); /* not in the fix group: no residual, direction */
+    set_channel(&o, 6, FSW_SYS_GLONASS, 2, FSW_CH_TRACKING, 120.0f); /* above the GSV field: 99 */
     assert_int_equal(fsw_ubx_nav_sat_from_output(&o, t, &m), FSW_UBX_OK);
     assert_int_equal(m.num_svs, 7);
     for (i = 0; i < 5; ++i) {

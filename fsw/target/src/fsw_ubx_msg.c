@@ -1148,7 +1148,6 @@ fsw_ubx_status_t fsw_ubx_sepnav_fix_from_output(const fsw_nav_output_t *o, fsw_g
                                                 fsw_ubx_sepnav_fix_t *m)
 {
     int i, k;
-    double itow;
     if (o == NULL || m == NULL) {
         return FSW_UBX_E_NULL;
     }
@@ -1156,8 +1155,7 @@ fsw_ubx_status_t fsw_ubx_sepnav_fix_from_output(const fsw_nav_output_t *o, fsw_g
         return FSW_UBX_E_RANGE;
     }
     memset(m, 0, sizeof *m);
-    itow = floor(t.tow_s * 1e3 + 0.5);
-    m->itow_ms = (uint32_t)(itow >= 604800000.0 ? 604799999.0 : itow);
+    m->itow_ms = itow_of(t);
     m->week = (int16_t)t.week;
     m->tow_s = t.tow_s;
     m->status = (int8_t)o->status;

@@ -4,11 +4,14 @@
  * (`make fuzz`, tests/hil/fuzz/CMakeLists.txt). Any crash or trap fails the run.
  *   replay_X CORPUS_DIR... */
 #define _XOPEN_SOURCE 700
+#define _FILE_OFFSET_BITS 64 /* readdir on 32-bit targets (qemu-arm, qemu-mips) over 64-bit inode numbers */
 
 #include <dirent.h>
+#include <errno.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -45,6 +48,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "replay: cannot open corpus %s\n", argv[i]);
             return 2;
         }
+        errno = 0;
         while ((e = readdir(d)) != NULL) {
             char path[4096];
             if (e->d_name[0] == '.') {
@@ -52,6 +56,11 @@ int main(int argc, char **argv)
             }
             snprintf(path, sizeof path, "%s/%s", argv[i], e->d_name);
             files += replay_file(path);
+            errno = 0;
+        }
+        if (errno != 0) {
+            fprintf(stderr, "replay: reading %s: %s\n", argv[i], strerror(errno));
+            return 2;
         }
         closedir(d);
     }
