@@ -100,7 +100,7 @@ fuzz-build: setup
 	@[ -f $(FUZZ_BUILD)/build.ninja ] || cmake -S $(ROOT) -B $(FUZZ_BUILD) -G Ninja -DCMAKE_C_COMPILER=clang \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEPNAV_FSW_ONLY=ON -DSEPNAV_BUILD_TESTS=OFF -DSEPNAV_FUZZ=ON \
 	  -DCMAKE_C_FLAGS="$(FUZZ_FLAGS)" >/dev/null
-	cmake --build $(FUZZ_BUILD) -j $(JOBS)
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_ubx fuzz_nmea
 
 fuzz: fuzz-build
 	$(ROOT)/tests/hil/fuzz/run_fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
