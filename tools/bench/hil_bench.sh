@@ -73,6 +73,19 @@ nav=$((16#$(arm-none-eabi-nm -S "$probe/sz.o" | awk '$4 == "sz_fsw_nav_state_t" 
 read -r data bss < <(arm-none-eabi-size -A "$elf" | awk '$1 == ".data" {d = $2} $1 == ".bss" {b = $2} END {print d, b}')
 own=$((data + bss - nav))
 echo "  RAM beyond the fsw core: .data $data + .bss $bss - fsw_nav_state_t $nav = $own bytes = $(awk -v x=$own 'BEGIN {printf "%.2f", x / 1024}') KiB (budget 4 KiB, margin $((4096 - own)) bytes); stack reserved apart: $(arm-none-eabi-size -A "$elf" | awk '$1 == ".stack" {print $2}') bytes"
+# Worst stack from the reset handler's main down: the target sources compiled again with -fcallgraph-info=su (same
+# flags and definitions as the image) next to the core's call graph from the board tree (tools/bench/fsw_stack.py;
+# libm leaves count 0 there: fsw_bench.sh lists them, about 100 bytes).
+mkdir "$probe/ci"
+for f in "$root"/fsw/target/src/*.c "$root"/fsw/target/port/cortex-m7/fsw_hal_m7.c "$root"/fsw/target/port/cortex-m7/main_m7.c; do
+  # shellcheck disable=SC2086
+  arm-none-eabi-gcc -mcpu=cortex-m7 -mthumb -mfpu=fpv5-d16 -mfloat-abi=hard -Os -ffunction-sections -fdata-sections \
+    $dflags -I "$root/fsw/include" -I "$root/fsw/target/include" -fstack-usage -fcallgraph-info=su \
+    -c "$f" -o "$probe/ci/$(basename "$f").o" -dumpdir "$probe/ci/"
+done
+cp "$tree"/fsw/CMakeFiles/sepnav_fsw.dir/src/*.ci "$probe/ci/"
+echo "  worst stack (own frames + deepest callee chain, libm leaves not included):"
+python3 "$root/tools/bench/fsw_stack.py" "$probe/ci" main 2>/dev/null | sed -n 1p | sed 's/^/    /'
 echo "== serial link, $meas measurements an epoch, $baud baud 8N1 ($((baud / 10)) bytes/s)"
 python3 - "$meas" "$baud" <<'PY'
 import sys
