@@ -1,6 +1,6 @@
 /* Fuzz target: arbitrary bytes through the UBX parser (three buffer sizes), every decoder on every frame and on the
- * raw input as a payload, and the whole target application (fsw core included). libFuzzer entry point; built with
- * -fsanitize=fuzzer under clang, or with fuzz_driver.c (corpus replay + mutation for a bounded time) otherwise. */
+ * raw input as a payload, and the whole target application (fsw core included). libFuzzer entry point: built with
+ * -fsanitize=fuzzer,address,undefined by clang (`make fuzz`), and with replay_driver.c (corpus replay) by GCC. */
 #include <stddef.h>
 #include <stdint.h>
 #include <string.h>
@@ -105,7 +105,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         uint8_t rst[16];
         size_t n;
         (void)fsw_ubx_cfg_rst_encode(0xFFFFu, 2u, rst, sizeof rst, &n);
-        fsw_ubx_parser_init(&app.rx, app.rx_buf, (uint16_t)sizeof app.rx_buf);
+        fsw_ubx_parser_init(&app.rx, app.buf, (uint16_t)sizeof app.buf);
         fsw_app_feed(&app, rst, n);
     }
     fsw_app_feed(&app, data, size);
