@@ -2,7 +2,7 @@
 # Campaign budget (issue 6): the cone estimator, 10^4 trials on 2 jobs (budget 30 s), its growth with trials and
 # with the visibility sampling step; the SIL estimator's trials per second at 1 Hz and 2 Hz (budget: 10^4
 # one-orbit trials at 1 Hz within 10 minutes on 2 cores). Argument: the build dir. Outputs go to a temporary
-# folder that is removed at the end. Set CAMPAIGN_BENCH_SIL_TRIALS to change the SIL sample (default 20).
+# folder that is removed at the end. Set CAMPAIGN_BENCH_SIL_TRIALS to change the SIL budget run (default 10000).
 set -euo pipefail
 build=${1:?build dir}
 here=$(cd "$(dirname "$0")/../.." && pwd)
@@ -33,10 +33,15 @@ timed "cone spin_sep3, 1 s step, 2 jobs" 10000 "$sepnav" campaign --scenario "$t
 timed "cone spin_sep3, default 2 s step, 1 job" 2000 "$sepnav" campaign --scenario "$sc/spin_sep3.toml" --trials 2000 --jobs 1 \
   --estimator cone --quiet --out "$tmp/j1"
 
-nsil=${CAMPAIGN_BENCH_SIL_TRIALS:-20}
-timed "sil spin_sep3, 1 Hz, one orbit, 2 jobs" $nsil "$sepnav" campaign --scenario "$sc/spin_sep3.toml" --trials $nsil \
-  --jobs 2 --estimator sil --quiet --out "$tmp/sil1"
+# SIL estimator: the budget run (10^4 one-orbit trials at 1 Hz, 2 jobs), a tenth of it (growth with trials) and
+# the same tenth at 2 Hz (growth with the epoch rate). CAMPAIGN_BENCH_SIL_TRIALS changes the budget run's size.
+nsil=${CAMPAIGN_BENCH_SIL_TRIALS:-10000}
+nsmall=$(( nsil / 10 > 0 ? nsil / 10 : 1 ))
+timed "sil spin_sep3, 1 Hz, one orbit, 2 jobs" $nsmall "$sepnav" campaign --scenario "$sc/spin_sep3.toml" --trials $nsmall \
+  --jobs 2 --estimator sil --quiet --out "$tmp/sil1small"
 sed 's/^\[campaign\]$/[receiver]\nrate_hz = 2.0\n\n[campaign]/' "$sc/spin_sep3.toml" > "$tmp/spin_2hz.toml"
-timed "sil spin_sep3, 2 Hz, one orbit, 2 jobs" $nsil "$sepnav" campaign --scenario "$tmp/spin_2hz.toml" --trials $nsil \
+timed "sil spin_sep3, 2 Hz, one orbit, 2 jobs" $nsmall "$sepnav" campaign --scenario "$tmp/spin_2hz.toml" --trials $nsmall \
   --jobs 2 --estimator sil --quiet --out "$tmp/sil2"
+timed "sil spin_sep3, 1 Hz, one orbit, 2 jobs (budget: 10^4 in 600 s)" $nsil "$sepnav" campaign --scenario "$sc/spin_sep3.toml" \
+  --trials $nsil --jobs 2 --estimator sil --quiet --out "$tmp/sil1"
 echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
