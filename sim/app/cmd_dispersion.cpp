@@ -1,6 +1,7 @@
 // sepnav dispersion: Monte Carlo of the initial conditions (stage | spin | aero) against the analytic laws.
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -21,8 +22,26 @@ struct Options {
     double dx = -1.0;
     std::string scenario;
     std::string atmosphere;
+    std::string samples_csv;
     bool json = false;
 };
+
+// One row per sample, one column per quantity (output units, 17 significant digits).
+void write_samples_csv(const std::string& path, const DispersionResult& r)
+{
+    std::ofstream f(path);
+    if (!f) throw UsageError("dispersion: cannot write --samples-csv " + path);
+    const char* sep = "";
+    for (const auto& [k, v] : r.values) { f << sep << k; sep = ","; }
+    f << "\n";
+    f.precision(17);
+    for (std::uint64_t i = 0; i < r.samples; ++i) {
+        sep = "";
+        for (const auto& [k, v] : r.values) { f << sep << v[i]; sep = ","; }
+        f << "\n";
+    }
+    if (!f) throw UsageError("dispersion: write failed for --samples-csv " + path);
+}
 
 void run(const Options& o)
 {
@@ -47,9 +66,10 @@ void run(const Options& o)
         in.atmosphere = atm.get();
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const DispersionResult r = run_dispersion(which, in, o.samples, o.seed);
+    const DispersionResult r = run_dispersion(which, in, o.samples, o.seed, !o.samples_csv.empty());
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+    if (!o.samples_csv.empty()) write_samples_csv(o.samples_csv, r);
     if (o.json) {
         nlohmann::json j;
         j["case"] = to_string(which);
@@ -112,6 +132,7 @@ void setup(CLI::App& parent)
         ->check(finite_number())->check(CLI::Range(0.0, 1.0));
     sub->add_option("--scenario", o->scenario, "scenario TOML for all other parameters")->check(CLI::ExistingFile);
     sub->add_option("--atmosphere", o->atmosphere, "built-in density profile (aero)");
+    sub->add_option("--samples-csv", o->samples_csv, "also write every sample to this CSV (one column per quantity)");
     sub->add_flag("--json", o->json, "print a JSON object");
     sub->callback([o] { run(*o); });
 }
