@@ -30,10 +30,10 @@ export PATH := $(VENV)/bin:$(PATH)
 CMAKE_HOST_ARGS = -G Ninja -DSEPNAV_LCM_PREFIX=$(LCM_PREFIX) -DPython3_EXECUTABLE=$(PY)
 
 .PHONY: setup setup-apt setup-venv all test test-c test-py run run-sil cross test-cross sanitize coverage bench \
-        install clean distclean help
+        install clean distclean help reproduce reproduce-quick
 
 help:
-	@echo "make setup | all | test | run | cross | test-cross | sanitize | coverage | bench | install PREFIX=... | clean"
+	@echo "make setup | all | test | run | reproduce [QUICK=1] | reproduce-quick | cross | test-cross | sanitize | coverage | bench | install PREFIX=... | clean"
 
 # --------------------------------------------------------------------------------------------- setup
 setup: setup-apt setup-venv
@@ -81,6 +81,15 @@ test-py: setup
 
 run: all
 	PYTHONPATH=$(PYPATH) SEPNAV_BUILD=$(BUILD) $(ROOT)/tools/run_main.sh $(BUILD)
+
+# The paper's reproduction (docs/reproduction.md, docs/figures/): the full study (about an hour on 2 cores; runs are
+# cached in build/reproduce/runs, so a rerun is incremental). QUICK=1 (or reproduce-quick): a smaller study in
+# about 10 minutes, written to build/reproduce/report-quick/ so the committed report is not replaced.
+reproduce: all
+	PYTHONPATH=$(PYPATH) $(PY) -m sepnav_tools.reproduce --build $(BUILD) --jobs 2 $(if $(QUICK),--quick)
+
+reproduce-quick:
+	$(MAKE) --no-print-directory reproduce QUICK=1
 
 run-sil: all
 	PYTHONPATH=$(PYPATH) SEPNAV_BUILD=$(BUILD) $(ROOT)/tools/run_sil_trial.sh $(BUILD)

@@ -1,0 +1,177 @@
+"""The reproduction tool (tools/sepnav_tools/reproduce): its pure computations, its errors, and one tiny end to
+end run (cone only, a few trials) into a temporary folder."""
+import json
+import math
+import pathlib
+
+import numpy as np
+import pytest
+
+from sepnav_tools.reproduce import __main__ as cli
+from sepnav_tools.reproduce import laws, paper, report, stats, study
+from sepnav_tools.reproduce.runner import ReproduceError, column, read_csv, read_summary
+
+
+# ------------------------------------------------------------------------------------------ pure computations
+def test_step_cdf_is_right_continuous_steps_of_one_over_n():
+    x, f = stats.step_cdf([3.0, 1.0, 2.0, float("nan")])
+    assert list(x) == [1.0, 2.0, 3.0]
+    assert list(f) == pytest.approx([1 / 3, 2 / 3, 1.0])
+    with pytest.raises(ValueError):
+        stats.step_cdf([float("nan")])
+
+
+def test_wilson_ends_and_known_value():
+    assert stats.wilson(0, 10)[0] == 0.0
+    assert stats.wilson(10, 10)[1] == 1.0
+    lo, hi = stats.wilson(81, 100)
+    assert lo == pytest.approx(0.7222, abs=1e-4) and hi == pytest.approx(0.8749, abs=1e-4)
+
+
+def test_crossing_brackets_interpolates_and_flags_the_grid_ends():
+    xs = [0, 1, 2, 3]
+    v, st = stats.crossing(xs, [0.99, 0.95, 0.85, 0.7], 0.9)
+    assert st == "bracketed" and v == pytest.approx(1.5)
+    assert stats.crossing(xs, [0.8, 0.7, 0.6, 0.5], 0.9) == (None, "below_grid")
+    assert stats.crossing(xs, [0.99, 0.98, 0.97, 0.96], 0.9) == (3.0, "above_grid")
+    # unsorted input is sorted first
+    assert stats.crossing([3, 0, 2, 1], [0.7, 0.99, 0.85, 0.95], 0.9)[0] == pytest.approx(1.5)
+
+
+def test_requirement_is_resolved_only_when_the_interval_edges_cross_within_a_step():
+    xs = [0, 1, 2, 3]
+    p = [0.99, 0.95, 0.85, 0.7]
+    r = stats.requirement(xs, p, [x - 0.01 for x in p], [x + 0.01 for x in p], 0.9)
+    assert r["resolved"] and r["status"] == "bracketed"
+    lo, hi = r["range"]
+    assert lo < 1.5 < hi
+    wide = stats.requirement(xs, p, [x - 0.2 for x in p], [min(1, x + 0.2) for x in p], 0.9)
+    assert not wide["resolved"]
+
+
+def test_analytic_laws_normalise_and_match_the_model_moments_of_table2():
+    # eq. 7 in the normalisable form: F(c) = 0, F -> 1
+    c, s = laws.spin_params(3.0)
+    assert stats.psi_dot_cdf(c, c, s) == pytest.approx(0.0)
+    assert stats.psi_dot_cdf(c + 20 * s, c, s) == pytest.approx(1.0)
+    m = laws.spin_moments(3.0)
+    # the model's quadratures (sepnav dispersion --json analytic_mean / analytic_std, tests/sim/app): 53.48 deg
+    assert m["alpha_k_deg"][0] == pytest.approx(53.48, abs=0.05)
+    assert m["psi_dot_deg_s"][0] == pytest.approx(paper.TABLE2["formula"]["psi_dot_deg_s"][0], abs=0.01)
+    # eq. 4: Rayleigh mean s sqrt(pi/2) at t_d = 20 s
+    sr = laws.rayleigh_s_deg(20.0)
+    mean, _ = stats.law_moments(lambda a: stats.rayleigh_cdf(a, sr), 0.0, 12 * sr)
+    assert mean == pytest.approx(sr * math.sqrt(math.pi / 2), rel=1e-3)
+
+
+# ------------------------------------------------------------------------------------------ synthetic folder
+def synthetic_summary(p_hot=0.8, n=100):
+    block = {pr: {m: p_hot - 0.05 * i for i, m in enumerate(study.MODES)} for pr in study.PROBLEMS}
+    ci = {pr: {m: list(stats.wilson(round(v * n), n)) for m, v in block[pr].items()} for pr in block}
+    return {"trials": n, "probabilities": block, "ci95": ci, "primary_estimator": "cone",
+            "estimators": {"cone": {"probabilities": block, "ci95": ci, "total_probability": block}},
+            "code_version": "test"}
+
+
+def write_campaign(folder, summary):
+    folder.mkdir(parents=True)
+    (folder / "summary.json").write_text(json.dumps(summary))
+    return folder
+
+
+def test_tables_from_a_synthetic_campaign_folder(tmp_path):
+    grid = {}
+    for case in study.CASES:
+        grid[case] = {}
+        for i, sep3 in enumerate((0.0, 1.0, 2.0, 3.0)):
+            d = write_campaign(tmp_path / f"{case}-{sep3}", synthetic_summary(0.99 - 0.05 * i))
+            grid[case][sep3] = study.campaign_result(d, False)
+    res = {"grid": grid, "sil": {}, "sens": {}, "plan": study.PLANS["tiny"], "seed": 1}
+    rows = report.requirement_rows(res)
+    assert len(rows) == 3 * 2 * 3
+    # hot: 0.99, 0.94, 0.89, 0.84 -> P >= 0.9 crossing at 1 + 0.04/0.05 = 1.8
+    assert rows[0][3].startswith("1.80")
+    text = "\n".join(report.paper_comparison(res))
+    assert "0.91" in text and "0.840 [" in text  # paper column and SepNav's value at 3 deg/s
+    assert "not on this plan's grid" not in text  # 1 deg/s is on this grid
+
+
+def test_malformed_summary_names_the_file_and_field(tmp_path):
+    s = synthetic_summary()
+    del s["estimators"]["cone"]["ci95"]["full"]["cold"]
+    d = write_campaign(tmp_path / "bad", s)
+    with pytest.raises(ReproduceError, match=r"summary.json: field 'estimators.cone.ci95.full.cold' missing"):
+        study.campaign_result(d, False)
+    (tmp_path / "bad" / "summary.json").write_text("{not json")
+    with pytest.raises(ReproduceError, match="summary.json: not valid JSON"):
+        read_summary(tmp_path / "bad")
+    with pytest.raises(ReproduceError, match=r"nowhere/summary.json: cannot read"):
+        read_summary(tmp_path / "nowhere")
+    s = synthetic_summary()
+    s["estimators"]["cone"]["probabilities"]["limited"]["hot"] = "high"
+    d = write_campaign(tmp_path / "bad2", s)
+    with pytest.raises(ReproduceError, match=r"field 'estimators.cone.probabilities.limited.hot' is not a number"):
+        study.campaign_result(d, False)
+
+
+def test_missing_binary_is_one_clear_line_not_a_traceback(tmp_path, capsys):
+    rc = cli.main(["--plan", "tiny", "--build", str(tmp_path / "nobuild"), "--out", str(tmp_path / "r")])
+    err = capsys.readouterr().err
+    assert rc == 2
+    assert "sepnav binary not found" in err and str(tmp_path / "nobuild" / "bin" / "sepnav") in err
+    assert "Traceback" not in err
+
+
+# ------------------------------------------------------------------------------------------ end to end
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory, build_dir):
+    exe = pathlib.Path(build_dir) / "bin" / "sepnav"
+    if not exe.exists():
+        pytest.skip(f"{exe} not built")
+    tmp = tmp_path_factory.mktemp("reproduce")
+    rc = cli.main(["--plan", "tiny", "--build", str(build_dir), "--cache", str(tmp / "cache"),
+                   "--out", str(tmp / "report")])
+    assert rc == 0
+    return tmp
+
+
+def test_tiny_end_to_end_writes_report_and_figures(tiny_run):
+    text = (tiny_run / "report" / "reproduction.md").read_text()
+    for needle in ("SepNav beside every published number", "Table 1", "Table 2", "Requirement", "## Run",
+                   "Total wall time"):
+        assert needle in text
+    pngs = sorted((tiny_run / "report" / "figures").glob("*.png"))
+    assert len(pngs) >= 14
+    for p in pngs:
+        assert p.name in text  # every figure is linked from the report
+
+
+def test_rerun_is_served_from_the_cache(tiny_run, build_dir):
+    rc = cli.main(["--plan", "tiny", "--build", str(build_dir), "--cache", str(tiny_run / "cache"),
+                   "--out", str(tiny_run / "report2")])
+    assert rc == 0
+    text = (tiny_run / "report2" / "reproduction.md").read_text()
+    assert " 0 sepnav runs computed" in text and "Sum of the wall times" in text
+
+
+def test_wilson_here_agrees_with_summary_json(tiny_run):
+    for d in sorted((tiny_run / "cache" / "runs").glob("spin_sep3-cone-*")):
+        s = read_summary(d)
+        rows = read_csv(d / "trials.csv")
+        for pr in study.PROBLEMS:
+            for m in study.MODES:
+                k = int(sum(column(rows, f"cone_{pr}_{m}", d / "trials.csv")))
+                lo, hi = stats.wilson(k, len(rows))
+                assert [lo, hi] == pytest.approx(s["estimators"]["cone"]["ci95"][pr][m], abs=1e-9)
+                assert k / len(rows) == pytest.approx(s["estimators"]["cone"]["probabilities"][pr][m])
+
+
+def test_dispersion_samples_csv_matches_its_json_statistics(tiny_run):
+    d = next((tiny_run / "cache" / "runs").glob("dispersion-spin_sep3-*"))
+    js = json.loads((d / "summary.json").read_text())
+    rows = read_csv(d / "samples.csv")
+    assert len(rows) == js["samples"]
+    for key in ("alpha_k_deg", "psi_dot_deg_s", "phi_dot_deg_s"):
+        v = np.array(column(rows, key, d / "samples.csv"))
+        assert v.mean() == pytest.approx(js[key]["mean"], rel=1e-12)
+        assert v.std(ddof=1) == pytest.approx(js[key]["std"], rel=1e-9)

@@ -1,0 +1,464 @@
+"""docs/reproduction.md from the study's results. Every number in a table is computed here from the runs; the
+paper's values come only from paper.py."""
+import math
+
+from . import laws, paper, stats
+from .study import CASES, MODES, PROBLEMS, samples
+
+Z = stats.Z95
+
+
+def f2(x):
+    return "-" if x is None else f"{x:.2f}"
+
+
+def f3(x):
+    return "-" if x is None else f"{x:.3f}"
+
+
+def pci(t):
+    """'p [lo, hi]' of a (p, lo, hi) tuple."""
+    return f"{t[0]:.3f} [{t[1]:.3f}, {t[2]:.3f}]"
+
+
+def table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def mean_ci(values):
+    n = len(values)
+    m = sum(values) / n
+    sd = math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1))
+    return m, sd, Z * sd / math.sqrt(n), Z * sd / math.sqrt(2 * (n - 1))
+
+
+def verdict(inside):
+    return "within CI" if inside else "**outside CI**"
+
+
+# ------------------------------------------------------------------------------------------ sections
+def initial_conditions(res, figs):
+    out = ["## Initial conditions of the angular motion (Figures 2-7, 9-10, Table 2)", ""]
+    st = res["dispersion"]["stage"][20.0]
+    a0 = samples(st, "alpha0_deg")
+    m, sd, hm, hs = mean_ci(a0)
+    js = st[0]
+    am, asd = js["alpha0_deg"]["analytic_mean"], js["alpha0_deg"]["analytic_std"]
+    p = paper.ALPHA0
+    rows = [
+        ["mean, simulation", p["simulation"]["mean_deg"], f"{m:.2f} +/- {hm:.2f}", f"{m - p['simulation']['mean_deg']:+.2f}",
+         verdict(abs(m - p["simulation"]["mean_deg"]) <= hm + 0.05), "paper prints 0.1 deg"],
+        ["std, simulation", p["simulation"]["std_deg"], f"{sd:.2f} +/- {hs:.2f}", f"{sd - p['simulation']['std_deg']:+.2f}",
+         verdict(abs(sd - p["simulation"]["std_deg"]) <= hs + 0.05), "paper prints 0.1 deg"],
+        ["mean, eqs. 3-4", p["formula"]["mean_deg"], f"{am:.2f}", f"{am - p['formula']['mean_deg']:+.2f}",
+         verdict(abs(am - p["formula"]["mean_deg"]) <= 0.05), "closed form"],
+        ["std, eqs. 3-4", p["formula"]["std_deg"], f"{asd:.2f}", f"{asd - p['formula']['std_deg']:+.2f}",
+         verdict(abs(asd - p["formula"]["std_deg"]) <= 0.05), "closed form"],
+    ]
+    out += [f"**alpha_0 at t_d = 20 s** ({len(a0)} samples of eq. 1, `sepnav dispersion --case stage`; paper: "
+            f"{p['ref']}). SepNav's interval: 95 % of the sample mean / standard deviation.", "",
+            table(["quantity, deg", "paper", "SepNav", "difference", "agreement", "note"], rows), "",
+            f"![Fig. 2](figures/{figs['2']}) ![Fig. 3](figures/{figs['3']})", ""]
+    # Table 2
+    sp = res["dispersion"]["spin"][3.0]
+    moms = laws.spin_moments(3.0)
+    rows = []
+    for key, label in (("alpha_k_deg", "alpha_k, deg"), ("psi_dot_deg_s", "psi_dot, deg/s"),
+                       ("phi_dot_deg_s", "phi_dot, deg/s")):
+        v = samples(sp, key)
+        m, sd, hm, hs = mean_ci(v)
+        pm, ps = paper.TABLE2["simulation"][key]
+        fm, fs = paper.TABLE2["formula"][key]
+        am, asd = sp[0][key]["analytic_mean"], sp[0][key]["analytic_std"]
+        tol = 0.05 if key == "alpha_k_deg" else 0.005  # half of the paper's last printed digit
+        rows.append([f"{label}: mean, simulation", pm, f"{m:.3f} +/- {hm:.3f}", f"{m - pm:+.3f}",
+                     verdict(abs(m - pm) <= hm + tol)])
+        rows.append([f"{label}: std, simulation", ps, f"{sd:.3f} +/- {hs:.3f}", f"{sd - ps:+.3f}",
+                     verdict(abs(sd - ps) <= hs + tol)])
+        rows.append([f"{label}: mean, formulas (6)-(7)", fm, f"{am:.3f}", f"{am - fm:+.3f}", verdict(abs(am - fm) <= tol)])
+        rows.append([f"{label}: std, formulas (6)-(7)", fs, f"{asd:.3f}", f"{asd - fs:+.3f}", verdict(abs(asd - fs) <= tol)])
+    out += [f"**Table 2** ({len(samples(sp, 'alpha_k_deg'))} samples of eq. 5 with the drawn inertia, "
+            "`sepnav dispersion --case spin`, separation error 3 sigma 3 / 0.6 deg/s; formulas: the model's "
+            "quadratures of eqs. 6-7 at the mean inertia). The tolerance adds half of the paper's last printed digit.",
+            "", table(["quantity", "paper", "SepNav", "difference", "agreement"], rows), ""]
+    ck = [f"alpha_k {moms['alpha_k_deg'][0]:.3f} / {moms['alpha_k_deg'][1]:.3f} deg",
+          f"psi_dot {moms['psi_dot_deg_s'][0]:.4f} / {moms['psi_dot_deg_s'][1]:.4f} deg/s"]
+    out += ["The analytic curves drawn in Figures 4-7 are eq. 6 and eq. 7 evaluated by this tool (mean / standard "
+            f"deviation of the drawn curves: {', '.join(ck)}; compare the formulas rows above). **Eq. 7 as printed "
+            "has a sign error** (exponent (K_x^2 - J_n^2 psi_dot^2)/(2 J_n^2 sigma^2) makes F negative for "
+            "psi_dot > K_x/J_n); the curve is the normalisable form 1 - exp(-(psi_dot^2 - c^2)/(2 sigma^2)), "
+            "psi_dot >= c = K_x/J_n, which SepNav implements (docs/dynamics.md).", "",
+            f"![Fig. 4](figures/{figs['4']}) ![Fig. 5](figures/{figs['5']})", "",
+            f"![Fig. 6](figures/{figs['6']}) ![Fig. 7](figures/{figs['7']})", ""]
+    rows = []
+    for case in ("aero_dx010", "aero_dx015"):
+        for sep3 in (3.0, 2.0, 1.0, 0.0):
+            v = samples(res["dispersion"][case][sep3], "alpha_max_deg")
+            m, sd, _, _ = mean_ci(v)
+            above = sum(1 for x in v if x > 90.0)
+            lo, hi = stats.wilson(above, len(v))
+            rows.append([CASES[case]["label"], f"{sep3:g} / {0.2 * sep3:.1f}", f"{m:.1f}", f"{sd:.1f}",
+                         f"{above / len(v):.3f} [{lo:.3f}, {hi:.3f}]"])
+    out += ["**alpha_max (eq. 10)**, `sepnav dispersion --case aero` (t_d = 15 s, 200 km, night atmosphere at "
+            "minimum solar activity, flow direction fixed as eq. 8 assumes). The paper gives only the curves "
+            "(Figures 9-10), no numbers. alpha_max > 90 deg leaves no always-visible cone (delta_c < 0).", "",
+            table(["case", "3 sigma, deg/s", "mean, deg", "std, deg", "P(alpha_max > 90 deg)"], rows), "",
+            f"![Fig. 9](figures/{figs['9']}) ![Fig. 10](figures/{figs['10']})", ""]
+    return out
+
+
+def table1_section(res):
+    t = paper.TABLE1
+    out = ["## Table 1: aerodynamic over gravity-gradient moment", "",
+           "`sepnav table1 --atmosphere <family> --json` (dx = 0.1, m_alpha = -0.7, C_x = 2.7). The paper "
+           "prints the ratios rounded to tens. Its atmosphere (GOST 25645.101-83) has no public tables: "
+           "`implied` is the density SepNav derives *from this table* (docs/dynamics.md), so its agreement is by "
+           "construction and checks only the moment formula and the radius; GOST 2004 and NRLMSISE-00 are "
+           "independent models.", ""]
+    rows = []
+    for prof, pkey in (("night_min", "night_min"), ("day_max", "day_max")):
+        for i, h in enumerate(t["altitude_km"]):
+            pv = t[pkey][i]
+            cells = [f"{h}", prof.replace("_", " "), pv]
+            for fam in ("implied", "gost2004", "nrlmsise00"):
+                v = res["table1"][fam][prof][i]
+                rel = (v - pv) / pv
+                cells.append(f"{v:.0f} ({rel:+.1%})")
+            iv = res["table1"]["implied"][prof][i]
+            if abs(iv - pv) <= 5.0 + 1e-9:
+                cells.append("within rounding")
+            elif abs(iv - pv) / pv < 0.005:
+                cells.append(f"**outside rounding** ({(iv - pv) / pv:+.1%}): the implied density is stored with 3 "
+                             "significant digits (sim/data/atmosphere-limits.csv), a 0.5 % resolution")
+            else:
+                cells.append(f"**outside rounding** ({(iv - pv) / pv:+.1%})")
+            rows.append(cells)
+    out += [table(["altitude, km", "atmosphere", "paper", "SepNav implied", "SepNav GOST 2004", "SepNav NRLMSISE-00",
+                   "implied vs paper"], rows), ""]
+    out += ["Reason for the differences of the GOST 2004 and NRLMSISE-00 columns: a different density model "
+            "from the paper's GOST 25645.101-83 (not the moment model: the implied column matches).", ""]
+    return out
+
+
+def probability_tables(res, figs):
+    out = ["## Probability of the navigation problem versus separation error (Figures 11-16)", "",
+           "Cone estimator (the paper's method: docs/campaign.md): per-trial probability with its Wilson 95 % "
+           "interval and, in brackets after 'total', the paper's total-probability formula "
+           "(sum_i P(A | delta_c^i) P(delta_c^i); spin: P(delta_c) from eq. 6, aero: the trials' empirical "
+           "alpha_max). Time-domain estimator (SIL): 6-DOF attitude and orbit, constellations, measurements and "
+           "the flight software, scored by the assessor. Hot/warm/cold: the same group continuously visible "
+           "for 30/90/180 s within one orbital period.", ""]
+    for case in CASES:
+        grid = res["grid"][case]
+        sil = res["sil"].get(case, {}) if res["sil"] else {}
+        rows = []
+        for sep3 in sorted(grid):
+            g = grid[sep3]
+            for pr in PROBLEMS:
+                cells = [f"{sep3:g}", pr]
+                for m in MODES:
+                    cells.append(f"{pci(g['cone'][pr][m])} (total {g['total'][pr][m]:.3f})")
+                if sep3 in sil:
+                    cells += [pci(sil[sep3]["sil"][pr][m]) for m in ("hot", "cold")]
+                else:
+                    cells += ["-", "-"]
+                rows.append(cells)
+        n = grid[min(grid)]["trials"]
+        ns = sil[min(sil)]["trials"] if sil else 0
+        out += [f"### {CASES[case]['label']}", "",
+                f"Cone: {n} trials per point; SIL: {ns} trials per point (where run).", "",
+                table(["3 sigma, deg/s", "problem", "cone hot", "cone warm", "cone cold", "SIL hot", "SIL cold"], rows),
+                ""]
+    out += [f"![Fig. 11](figures/{figs['11']}) ![Fig. 12](figures/{figs['12']})", "",
+            f"![Fig. 13](figures/{figs['13']}) ![Fig. 14b](figures/{figs['14b']})", "",
+            f"![Fig. 14](figures/{figs['14']})", "",
+            f"![Fig. 15](figures/{figs['15']}) ![Fig. 16b](figures/{figs['16b']})", "",
+            f"![Fig. 16](figures/{figs['16']})", "",
+            "Figures 14 and 16 of the paper plot P(full) against delta_c: here P(full | delta_c) of the largest "
+            "separation error's campaign (cone_table.csv) with the empirical P(delta_c) behind it; 14b and 16b "
+            "give P(full) against the separation error like Figures 11-13 and 15.", ""]
+    return out
+
+
+def estimator_comparison(res):
+    if not res["sil"]:
+        return ["## Cone versus time-domain estimator", "", "Not run in this mode (no SIL trials).", ""]
+    rows = []
+    for case, pts in res["sil"].items():
+        for sep3 in sorted(pts):
+            r = pts[sep3]
+            for pr in PROBLEMS:
+                cells = [CASES[case]["label"], f"{sep3:g}", pr]
+                for m in MODES:
+                    c, s = r["cone"][pr][m], r["sil"][pr][m]
+                    cells.append(f"{c[0]:.3f} / {s[0]:.3f} ({s[0] - c[0]:+.3f})")
+                rows.append(cells)
+    n = next(iter(next(iter(res["sil"].values())).values()))["trials"]
+    return ["## Cone versus time-domain estimator (same trials)", "",
+            f"Both estimators on the same {n} trials per point (`--estimator both`): cone / SIL (SIL - cone). "
+            "The cone requires satellites that stay inside the antenna's field during the whole precession; "
+            "the receiver needs only 30/90/180 s of continuous tracking, and a satellite outside the "
+            "always-visible cone is still seen for part of each precession turn (period about 180 s at "
+            "psi_dot ~ 2 deg/s). So the cone is conservative in hot mode and closest to the SIL in cold mode.", "",
+            table(["case", "3 sigma, deg/s", "problem", "hot cone / SIL", "warm cone / SIL", "cold cone / SIL"], rows),
+            ""]
+
+
+def requirement_rows(res, est="cone"):
+    rows = []
+    src = res["grid"] if est == "cone" else res["sil"]
+    for case in CASES:
+        grid = src.get(case, {})
+        xs = sorted(grid)
+        if len(xs) < 2:
+            continue
+        for pr in PROBLEMS:
+            for m in MODES:
+                cells = [CASES[case]["label"], pr, m]
+                for th in (0.9, 0.95):
+                    p = [grid[x][est][pr][m][0] for x in xs]
+                    lo = [grid[x][est][pr][m][1] for x in xs]
+                    hi = [grid[x][est][pr][m][2] for x in xs]
+                    cells.append(format_requirement(stats.requirement(xs, p, lo, hi, th)))
+                rows.append(cells)
+    return rows
+
+
+def format_requirement(r):
+    a, b = r["range"]
+    sa, sb = r["range_status"]
+    if r["status"] == "below_grid" and sb == "below_grid":
+        return "none: below even at 0 deg/s (so is the CI's upper edge)"
+    if r["status"] == "above_grid" and sa == "above_grid":
+        return f"> {r['value']:g}: the whole grid (so is the CI's lower edge)"
+
+    def edge(x, s):
+        return "none" if s == "below_grid" else (f">{x:g}" if s == "above_grid" else f"{x:.2f}")
+
+    if r["status"] == "below_grid":
+        v = "none"
+    elif r["status"] == "above_grid":
+        v = f"> {r['value']:g}"
+    else:
+        v = f"{r['value']:.2f}"
+    return f"{v} [{edge(a, sa)}, {edge(b, sb)}]{'' if r['resolved'] else ' unresolved'}"
+
+
+def requirement_section(res):
+    xs = sorted(next(iter(res["grid"].values())))
+    return ["## Requirement: largest separation error for P >= 0.9 and P >= 0.95", "",
+            f"Cone estimator, per-trial probability, one orbital period. Grid of separation errors (3 sigma "
+            f"transverse, longitudinal 0.2 x): {', '.join(f'{x:g}' for x in xs)} deg/s. The bound is "
+            "interpolated linearly between the last grid point with P at or above the threshold and the first "
+            "below it (bracketed by those two points); in brackets the same crossing of the Wilson interval's "
+            "lower and upper edges. 'unresolved': the two edges do not fall within one grid step of each other "
+            "(more trials needed), or one is off the grid.", "",
+            table(["case", "problem", "mode", "P >= 0.9: 3 sigma, deg/s", "P >= 0.95: 3 sigma, deg/s"],
+                  requirement_rows(res)), ""] + sil_requirement(res)
+
+
+def sil_requirement(res):
+    rows = requirement_rows(res, "sil") if res["sil"] else []
+    if not rows:
+        return []
+    xs = sorted(next(iter(res["sil"].values())))
+    n = next(iter(next(iter(res["sil"].values())).values()))["trials"]
+    return ["The same from the time-domain estimator (SIL, the real receiver's rule; grid "
+            f"{', '.join(f'{x:g}' for x in xs)} deg/s, {n} trials per point, so the intervals are wide):", "",
+            table(["case", "problem", "mode", "P >= 0.9: 3 sigma, deg/s", "P >= 0.95: 3 sigma, deg/s"], rows), ""]
+
+
+def base_row(rows, case):
+    for r in rows:
+        if r["case"] == case and r["base"]:
+            return r
+    return None
+
+
+def sensitivity_section(res):
+    if not res["sens"]:
+        return ["## Sensitivity", "", "Not run in this mode.", ""]
+    titles = {"atmosphere": "Atmosphere model (aero cases)", "antenna": "Antenna pattern",
+              "constellation": "Constellation", "margin": "Earth-occultation margin above the ellipsoid",
+              "window": "Trial window", "axis": "Cone axis placement (aero cases)",
+              "combined": "Combined: real constellation and patch antenna"}
+    n = res["plan"].sens_trials
+    out = ["## Sensitivity of the answers (largest separation error, 3 sigma 3 / 0.6 deg/s)", "",
+           f"Cone estimator, {n} trials per row (seed {res['seed']}; the base rows are the same scenarios as the "
+           "grid's last point with fewer trials). Delta: against the base row of the same case; the base rows "
+           "share trials' draws with the variants (same seed), so the delta is a paired difference.", ""]
+    for key, rows in res["sens"].items():
+        trs = []
+        for r in rows:
+            b = base_row(rows, r["case"])
+            cells = [CASES[r["case"]]["label"], r["label"]]
+            for pr in PROBLEMS:
+                for m in ("hot", "cold"):
+                    t = r["result"]["cone"][pr][m]
+                    d = t[0] - b["result"]["cone"][pr][m][0] if b else float("nan")
+                    cells.append(f"{pci(t)} ({d:+.3f})" if not r["base"] else pci(t))
+            trs.append(cells)
+        out += [f"### {titles.get(key, key)}", "",
+                table(["case", "variant", "limited hot", "limited cold", "full hot", "full cold"], trs), ""]
+    return out
+
+
+def paper_comparison(res):
+    """The headline table: every published probability and requirement beside SepNav's value."""
+    rows, reasons = [], []
+    for item in paper.PROBABILITIES:
+        case, pr, sep3 = item["case"], item["problem"], item["sep3"]
+        g = res["grid"][case].get(sep3)
+        if g is None:
+            rows.append([f"{CASES[case]['label']}, {pr}, 3 sigma {sep3:g} deg/s ({item['ref']})",
+                         f"{item['relation']} {item['value']}", "not on this plan's grid", "-", "-", "-", "-", "-"])
+            continue
+        hot = g["cone"][pr]["hot"]
+        sil = res["sil"].get(case, {}).get(sep3) if res["sil"] else None
+        silv = pci(sil["sil"][pr]["hot"]) if sil else "-"
+        inside = stats.agrees(hot[0], hot[1], hot[2], item["value"], item["relation"])
+        diff = hot[0] - item["value"]
+        reason = "" if inside else gap_reason(res, item, hot)
+        rows.append([f"{CASES[case]['label']}, {pr}, 3 sigma {sep3:g} deg/s ({item['ref']})",
+                     f"{item['relation'] if item['relation'] != '=' else ''}{item['value']}",
+                     pci(hot), f"{g['total'][pr]['hot']:.3f}",
+                     f"{g['cone'][pr]['warm'][0]:.3f} / {g['cone'][pr]['cold'][0]:.3f}", silv,
+                     f"{diff:+.3f} {verdict(inside)}", reason or "-"])
+    for item in paper.REQUIREMENTS:
+        grid = res["grid"][item["case"]]
+        xs = sorted(grid)
+        cells = []
+        for pr in PROBLEMS:
+            p = [grid[x]["cone"][pr]["hot"][0] for x in xs]
+            lo = [grid[x]["cone"][pr]["hot"][1] for x in xs]
+            hi = [grid[x]["cone"][pr]["hot"][2] for x in xs]
+            r = stats.requirement(xs, p, lo, hi, item["threshold"])
+            cells.append((pr, r))
+        lim = cells[0][1]
+        a, b = lim["range"]
+        inside = (lim["range_status"][0] != "below_grid" and a is not None and b is not None
+                  and min(a, b) - 1e-9 <= item["value_deg_s"] <= max(a, b) + 1e-9)
+        txt = "; ".join(f"{pr} {format_requirement(r)}" for pr, r in cells)
+        reason = "" if inside else req_reason(res, item, lim)
+        rows.append([f"{CASES[item['case']]['label']}: separation error for P >= {item['threshold']} (hot) ({item['ref']})",
+                     f"<= {item['value_deg_s']} deg/s", txt, "-", "-", "-",
+                     f"{verdict(inside)}", reason or "-"])
+    return ["## SepNav beside every published number", "",
+            "Probabilities: SepNav's cone estimator (the paper's method), hot mode, with its Wilson 95 % interval; "
+            "'total': the paper's total-probability formula on the same trials; SIL: the time-domain estimator. "
+            "The paper does not state the mode of its single numbers; hot (the largest) is compared, warm / cold "
+            "listed. Agreement: the paper's value inside SepNav's interval (for '>=': the interval reaches it). "
+            "Initial conditions and Table 1: sections below.", "",
+            table(["published number", "paper", "SepNav cone, hot", "total", "warm / cold", "SIL hot", "difference",
+                   "reason for a difference beyond the interval"], rows), ""]
+
+
+def sens_effects(res, case, pr):
+    """[(table, label, p, lo, hi, delta)] of the sensitivity variants of a case, largest |delta| first."""
+    eff = []
+    for key, rows in (res["sens"] or {}).items():
+        b = base_row(rows, case)
+        if b is None:
+            continue
+        for r in rows:
+            if r["case"] != case or r["base"]:
+                continue
+            t = r["result"]["cone"][pr]["hot"]
+            eff.append((key, r["label"], t[0], t[1], t[2], t[0] - b["result"]["cone"][pr]["hot"][0]))
+    return sorted(eff, key=lambda e: -abs(e[5]))
+
+
+def gap_reason(res, item, hot):
+    case, pr = item["case"], item["problem"]
+    eff = sens_effects(res, case, pr)
+    parts = []
+    sil = res["sil"].get(case, {}).get(item["sep3"]) if res["sil"] else None
+    if sil:
+        s, sc = sil["sil"][pr]["hot"], sil["sil"][pr]["cold"]
+        between = hot[0] < item["value"] <= s[2]
+        parts.append(f"the time-domain receiver (SIL) gives {s[0]:.2f} hot / {sc[0]:.2f} cold on the same kind of "
+                     "trials: the cone's rule (satellites inside the antenna field during the whole precession) is "
+                     "conservative against a receiver that needs only 30-180 s of tracking"
+                     + ("; the paper's value lies between the two estimators" if between else ""))
+    closers = [e for e in eff if stats.agrees(e[2], e[3], e[4], item["value"], item["relation"])]
+    big = [e for e in eff if abs(e[5]) > (hot[2] - hot[1])]
+    if big:
+        parts.append("sensitivity (hot, delta): " + ", ".join(f"{e[1]} {e[5]:+.2f}" for e in big[:4]))
+    if closers:
+        parts.append("variants whose interval holds the paper's value: " + ", ".join(e[1] for e in closers[:3]))
+    elif eff:
+        parts.append("no single sensitivity variant reaches the paper's value")
+    if not parts:
+        parts.append("not separated in this mode (no sensitivity or SIL runs)")
+    return "; ".join(parts)
+
+
+def req_reason(res, item, r):
+    case = item["case"]
+    grid = res["grid"][case]
+    p0 = grid[min(grid)]["cone"]["limited"]["hot"]
+    p1 = grid.get(item["value_deg_s"])
+    txt = (f"SepNav's cone P(limited, hot) is {p0[0]:.3f} [{p0[1]:.3f}, {p0[2]:.3f}] even with an ideal separation "
+           "system (0 deg/s: the stage's own 2.5 deg/s 3 sigma tip-off remains)")
+    if p1:
+        txt += f" and {p1['cone']['limited']['hot'][0]:.3f} at {item['value_deg_s']:g} deg/s"
+    txt += (": the cone's probability level is lower throughout (the same gap as at 3 deg/s, rows above), "
+            "so no separation error reaches 0.9 with it; with the SIL see the requirement section")
+    return txt
+
+
+def footer(res, total_s, machine, date):
+    rows = [[label, f"{dt:.1f}"] for label, dt in res["steps"]]
+    rows.append(["report and figures", f"{res.get('render_s', 0.0):.1f}"])
+    runs = sum(1 for _, _, cached in res["runs"] if not cached)
+    cached = sum(1 for _, _, c in res["runs"] if c)
+    compute = sum(dt for _, dt, _ in res["runs"])
+    return ["## Run", "",
+            f"Generated by `make reproduce` (`python -m sepnav_tools.reproduce`, plan '{res['plan'].name}'), "
+            f"seed {res['seed']}, `--jobs {res['jobs']}`; {runs} sepnav runs computed, {cached} taken from the cache "
+            f"(build/reproduce/runs). Code version: {res['version']}. Machine: {machine}. Date: {date}.", "",
+            table(["step", "wall time of this invocation, s"], rows), "",
+            f"Total wall time of this invocation: {total_s:.1f} s ({total_s / 60:.1f} min). Sum of the wall times "
+            f"the {len(res['runs'])} sepnav runs took when they were computed (the cost from an empty cache, "
+            f"without the report): {compute:.0f} s ({compute / 60:.1f} min).", ""]
+
+
+def render(res, figs, total_s, machine, date):
+    plan = res["plan"]
+    head = ["# Reproduction of Belokonov, Kramlikh, Timbai: radionavigation of a CubeSat after separation "
+            "from the Soyuz upper stage", "",
+            "Generated by `make reproduce` from the model; do not edit by hand (every table is produced by "
+            "tools/sepnav_tools/reproduce; the paper's values come from its `paper.py`, with section, figure or "
+            "table references).", "",
+            f"Plan '{plan.name}': cone estimator {plan.cone_trials} trials per separation-error point "
+            f"({', '.join(f'{x:g}' for x in plan.grid)} deg/s 3 sigma), time-domain (SIL) {plan.sil_trials} trials "
+            f"at {', '.join(f'{x:g}' for x in plan.sil_grid) or 'no'} deg/s, dispersion {plan.dispersion_samples} "
+            f"samples, sensitivity {plan.sens_trials} trials per row; seed {res['seed']}.", ""]
+    body = (paper_comparison(res) + gap_summary(res) + initial_conditions(res, figs) + table1_section(res)
+            + probability_tables(res, figs) + estimator_comparison(res) + requirement_section(res)
+            + sensitivity_section(res))
+    return "\n".join(head + body + footer(res, total_s, machine, date))
+
+
+def gap_summary(res):
+    """The main question: why the cone values are below the paper's, from the sensitivity numbers."""
+    out = ["## The gap to the paper at the largest separation errors", ""]
+    if not res["sens"]:
+        return out + ["Sensitivity runs were not part of this plan; see the full `make reproduce` report.", ""]
+    rows = []
+    for case in CASES:
+        for pr in PROBLEMS:
+            g = res["grid"][case][max(res["grid"][case])]
+            hot = g["cone"][pr]["hot"]
+            target = next((i for i in paper.PROBABILITIES if i["case"] == case and i["problem"] == pr
+                           and i["sep3"] == max(res["grid"][case])), None)
+            ups = [e for e in sens_effects(res, case, pr) if e[5] > 0]
+            for key, label, p, lo, hi, d in sorted(ups, key=lambda e: -e[5])[:3]:
+                rows.append([CASES[case]["label"], pr, f"{hot[0]:.3f}", target["value"] if target else "-",
+                             f"{key}: {label}", f"{p:.3f} [{lo:.3f}, {hi:.3f}]", f"{d:+.3f}"])
+    return out + ["The three variants that raise the probability most, per case and problem (hot mode, cone "
+                  "estimator, largest separation error; every variant, including those that lower it, is in the "
+                  "sensitivity tables below):", "",
+                  table(["case", "problem", "SepNav base", "paper", "variant", "P with variant", "delta"], rows), ""]

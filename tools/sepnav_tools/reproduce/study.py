@@ -1,0 +1,203 @@
+"""The study: which sepnav runs make up the reproduction, run one after another, results collected."""
+import dataclasses
+import pathlib
+import time
+
+from .runner import ReproduceError, Runner, column, field, load_toml, log, number, read_csv, read_summary, \
+    scenario_text
+
+PROBLEMS = ("limited", "full")
+MODES = ("hot", "warm", "cold")
+
+# The paper's three cases: base scenario (largest separation error) in sim/scenarios/campaign/.
+CASES = {
+    "spin": {"file": "spin_sep3.toml", "label": "spin-stabilized (dx = 0, t_d = 20 s)", "dx": 0.0},
+    "aero_dx010": {"file": "aero_dx010_sep3.toml", "label": "aerodynamic, dx = 0.10 (t_d = 15 s)", "dx": 0.10},
+    "aero_dx015": {"file": "aero_dx015_sep3.toml", "label": "aerodynamic, dx = 0.15 (t_d = 15 s)", "dx": 0.15},
+}
+# Longitudinal separation error 3 sigma = 0.2 x transverse (the paper's 3/0.6, 2/0.4, 1/0.2 deg/s).
+SEPX_RATIO = 0.2
+
+
+@dataclasses.dataclass
+class Plan:
+    name: str
+    cone_trials: int
+    sil_trials: int          # 0: no time-domain estimator
+    grid: tuple              # separation errors, 3 sigma transverse, deg/s
+    sil_grid: tuple
+    dispersion_samples: int
+    sens_trials: int         # 0: no sensitivity runs
+    sensitivity: tuple = ("atmosphere", "antenna", "constellation", "margin", "window", "axis", "combined")
+
+
+PLANS = {
+    "full": Plan("full", 8000, 200, (0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0), (0.0, 1.0, 2.0, 3.0), 10000, 4000),
+    "quick": Plan("quick", 600, 12, (0.0, 1.0, 2.0, 3.0), (3.0,), 10000, 500),
+    "tiny": Plan("tiny", 20, 0, (0.0, 3.0), (), 300, 0, ()),
+}
+
+ALMANAC = "sim/data/gnss/yuma-week683-2012.alm"
+# GPS week of the almanac as the simulator resolves its 10-bit week 683 (nearest to its default hint 2350:
+# 683 + 2 x 1024 = 2731); the trial epoch must be in the same week so no satellite is propagated for years.
+# The date itself does not matter for the geometry: each trial draws its epoch offset and Earth angle.
+ALMANAC_WEEK = 2731
+ALMANAC_TOA_S = 233472.0
+
+
+def sensitivity_variants(case, root):
+    """{table: [(label, overrides or None for the base)]} for one case at the largest separation error."""
+    aero = case != "spin"
+    v = {}
+    if aero:
+        v["atmosphere"] = [("implied_night_min (Table 1 density; base)", None),
+                           ("gost2004_night_min", {"atmosphere": {"model": "gost2004_night_min"}}),
+                           ("nrlmsise00_night_min", {"atmosphere": {"model": "nrlmsise00_night_min"}}),
+                           ("implied_day_max", {"atmosphere": {"model": "implied_day_max"}})]
+    v["antenna"] = [("hemisphere, 90 deg (paper; base)", None),
+                    ("patch table, 100 deg", {"antenna": {"pattern": "patch"}})]
+    alm = {"gps_source": "yuma", "gps_file": str(pathlib.Path(root) / ALMANAC), "start_week": ALMANAC_WEEK,
+           "start_tow_s": ALMANAC_TOA_S}
+    v["constellation"] = [("GPS 24 nominal + GLONASS 24 nominal (base)", None),
+                          ("GPS 31 almanac (week 683, 2012) + GLONASS 24 nominal", {"gnss": dict(alm)}),
+                          ("GPS 31 almanac only", {"gnss": dict(alm, systems="gps")}),
+                          ("GPS 24 nominal only", {"gnss": {"systems": "gps"}}),
+                          ("GLONASS 24 nominal only", {"gnss": {"systems": "glonass"}})]
+    v["margin"] = [("50 km (base)", None), ("0 km", {"gnss": {"grazing_margin_km": 0.0}}),
+                   ("100 km", {"gnss": {"grazing_margin_km": 100.0}})]
+    v["window"] = [("one orbital period (paper; base)", None),
+                   ("half an orbital period (2655 s)", {"sil": {"duration_s": 2655.0}}),
+                   ("two orbital periods (10619 s)", {"sil": {"duration_s": 10619.0}})]
+    v["combined"] = [("base", None),
+                     ("GPS 31 almanac + GLONASS 24 and patch antenna", {"gnss": dict(alm), "antenna": {"pattern": "patch"}})]
+    if aero:  # the velocity axis needs alpha_max of eq. 10, so only the aero cases can swap axes
+        v["axis"] = [("air-relative velocity, alpha_max of eq. 10 (base)", None),
+                     ("momentum K, alpha_k of eq. 5", {"campaign": {"cone_axis": "momentum"}})]
+    return v
+
+
+def sep_overrides(sep3):
+    return {"separation": {"sep_omega_n_3sigma_deg_s": float(sep3),
+                           "sep_omega_x_3sigma_deg_s": round(SEPX_RATIO * float(sep3), 6)}}
+
+
+def merge(a, b):
+    out = {s: dict(kv) for s, kv in (a or {}).items()}
+    for s, kv in (b or {}).items():
+        out.setdefault(s, {}).update(kv)
+    return out
+
+
+def outcome(summary, est, name):
+    """{problem: {mode: (p, lo, hi)}} of one estimator of a summary.json, fields checked."""
+    out = {}
+    for pr in PROBLEMS:
+        out[pr] = {}
+        for m in MODES:
+            p = number(summary, f"estimators.{est}.probabilities.{pr}.{m}", name)
+            ci = field(summary, f"estimators.{est}.ci95.{pr}.{m}", name)
+            if not (isinstance(ci, list) and len(ci) == 2 and all(isinstance(x, (int, float)) for x in ci)):
+                raise ReproduceError(f"{name}: field 'estimators.{est}.ci95.{pr}.{m}' is not a [lo, hi] pair")
+            out[pr][m] = (p, float(ci[0]), float(ci[1]))
+    return out
+
+
+def total_probability(summary, name):
+    return {pr: {m: number(summary, f"estimators.cone.total_probability.{pr}.{m}", name) for m in MODES}
+            for pr in PROBLEMS}
+
+
+def campaign_result(folder, with_sil):
+    s = read_summary(folder)
+    name = str(pathlib.Path(folder) / "summary.json")
+    r = {"dir": pathlib.Path(folder), "trials": int(number(s, "trials", name)),
+         "cone": outcome(s, "cone", name), "total": total_probability(s, name),
+         "code_version": s.get("code_version", "unknown")}
+    r["sil"] = outcome(s, "sil", name) if with_sil else None
+    return r
+
+
+def run_study(plan, root, build, cache, jobs=2, seed=1):
+    root = pathlib.Path(root)
+    runner = Runner(build, cache, jobs=jobs, seed=seed)
+    steps = []  # (step, seconds)
+    res = {"plan": plan, "seed": seed, "jobs": jobs}
+
+    def step(label, fn):
+        t0 = time.monotonic()
+        log(f"step: {label}")
+        out = fn()
+        steps.append((label, time.monotonic() - t0))
+        return out
+
+    bases = {}
+    for case, c in CASES.items():
+        path = root / "sim/scenarios/campaign" / c["file"]
+        bases[case] = load_toml(path)
+
+    res["dispersion"] = step("dispersion (Figures 2-7, 9-10, Table 2)", lambda: run_dispersions(runner, plan))
+    res["table1"] = step("Table 1", lambda: {a: runner.table1(a) for a in ("implied", "gost2004", "nrlmsise00")})
+
+    def grid(xs, trials, estimator):
+        out = {}
+        for case in CASES:
+            out[case] = {}
+            for sep3 in xs:
+                text = scenario_text(bases[case], sep_overrides(sep3),
+                                     f"{case}, separation error 3 sigma {sep3} deg/s (reproduction grid)")
+                d = runner.campaign(f"{case}_sep{sep3:g}", text, trials, estimator)
+                out[case][sep3] = campaign_result(d, estimator == "both")
+        return out
+
+    res["grid"] = step(f"cone estimator on the separation-error grid ({plan.cone_trials} trials per point)",
+                       lambda: grid(plan.grid, plan.cone_trials, "cone"))
+    res["sil"] = step(f"time-domain (SIL) estimator ({plan.sil_trials} trials per point)",
+                      lambda: grid(plan.sil_grid, plan.sil_trials, "both")) \
+        if plan.sil_trials > 0 and plan.sil_grid else {}
+
+    def sens():
+        out = {}
+        for case in CASES:
+            for table, variants in sensitivity_variants(case, root).items():
+                if table not in plan.sensitivity:
+                    continue
+                rows = out.setdefault(table, [])
+                for label, ov in variants:
+                    text = scenario_text(bases[case], merge(sep_overrides(3.0), ov),
+                                         f"{case}, sensitivity {table}: {label}")
+                    # the base scenario is the same text in every table: one cached run (the comment differs)
+                    if ov is None:
+                        text = scenario_text(bases[case], sep_overrides(3.0), f"{case}, sensitivity base")
+                    name = f"{case}_sens_base" if ov is None else f"{case}_sens_{table}_{len(rows)}"
+                    d = runner.campaign(name, text, plan.sens_trials, "cone")
+                    rows.append({"case": case, "label": label, "base": ov is None, "result": campaign_result(d, False)})
+        return out
+
+    res["sens"] = step(f"sensitivity runs ({plan.sens_trials} trials each)", sens) \
+        if plan.sens_trials > 0 and plan.sensitivity else {}
+    first = next(iter(next(iter(res["grid"].values())).values()))
+    res["version"] = first["code_version"]
+    res["steps"] = steps
+    res["runs"] = runner.timings
+    return res
+
+
+def run_dispersions(runner, plan):
+    n = plan.dispersion_samples
+    out = {"stage": {}, "spin": {}, "aero_dx010": {}, "aero_dx015": {}}
+    for td in (20.0, 15.0, 10.0):
+        out["stage"][td] = runner.dispersion(f"stage_td{td:g}", ["--case", "stage", "--td", td], n)
+    for sep3 in (3.0, 2.0, 1.0, 0.0):
+        sx = round(SEPX_RATIO * sep3, 6)
+        out["spin"][sep3] = runner.dispersion(f"spin_sep{sep3:g}", ["--case", "spin", "--sep3", sep3, "--sepx3", sx], n)
+        for case, dx in (("aero_dx010", 0.1), ("aero_dx015", 0.15)):
+            out[case][sep3] = runner.dispersion(f"{case}_sep{sep3:g}", ["--case", "aero", "--dx", dx, "--sep3", sep3,
+                                                                      "--sepx3", sx, "--td", 15.0,
+                                                                      "--atmosphere", "implied_night_min"], n)
+    return out
+
+
+def samples(disp, name):
+    """Numeric column of a dispersion's samples.csv rows."""
+    js, rows = disp
+    return column(rows, name, f"dispersion samples ({name})")
