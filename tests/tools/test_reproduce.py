@@ -175,3 +175,18 @@ def test_dispersion_samples_csv_matches_its_json_statistics(tiny_run):
         v = np.array(column(rows, key, d / "samples.csv"))
         assert v.mean() == pytest.approx(js[key]["mean"], rel=1e-12)
         assert v.std(ddof=1) == pytest.approx(js[key]["std"], rel=1e-9)
+
+
+def test_the_paper_numbers_live_only_in_paper_py():
+    """No published value is typed into the code that computes the report (only the 'paper' data structure)."""
+    import re
+
+    pkg = pathlib.Path(cli.__file__).parent
+    published = {"0.91", "0.77", "0.74", "0.82", "20.9", "10.8", "10.9", "53.6", "15.5", "53.5", "15.3", "1.98",
+                 "1.97", "0.71", "0.18", "43480", "43190", "5990", "5640"}
+    for f in sorted(pkg.glob("*.py")):
+        if f.name == "paper.py":
+            continue
+        code = "\n".join(line.split("#")[0] for line in f.read_text().splitlines())
+        found = set(re.findall(r"(?<![\w.])\d+(?:\.\d+)?(?![\w.])", code)) & published
+        assert not found, f"{f.name} types the paper's values {sorted(found)}"

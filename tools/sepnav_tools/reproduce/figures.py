@@ -7,7 +7,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from . import laws, stats  # noqa: E402
+from . import laws, paper, stats  # noqa: E402
 from .runner import column, read_csv  # noqa: E402
 from .study import CASES, MODES, PROBLEMS, samples  # noqa: E402
 
@@ -117,6 +117,10 @@ def _prob_vs_sep(ax, res, case, problem):
         off = {"hot": -0.06, "warm": 0.0, "cold": 0.06}[m]
         ax.errorbar(np.array(xs_s) + off, p, yerr=[p - lo, hi - p], fmt="s", ms=4, mfc="none", color=COLORS[m],
                     capsize=2, lw=0.8, label=f"SIL (fsw), {m}")
+    for item in paper.PROBABILITIES:
+        if item["case"] == case and item["problem"] == problem:
+            ax.plot([item["sep3"]], [item["value"]], "k*", ms=9,
+                    label=f"paper ({item['relation']} {item['value']})" if item["relation"] != "=" else f"paper ({item['value']})")
     ax.axhline(0.9, color="gray", lw=0.6, ls=":")
     ax.axhline(0.95, color="gray", lw=0.6, ls=":")
     ax.set_xlabel("separation error, 3 sigma transverse, deg/s")

@@ -230,9 +230,9 @@ def format_requirement(r):
     a, b = r["range"]
     sa, sb = r["range_status"]
     if r["status"] == "below_grid" and sb == "below_grid":
-        return "none: below even at 0 deg/s (so is the CI's upper edge)"
+        return "none (whole CI below at 0 deg/s)"
     if r["status"] == "above_grid" and sa == "above_grid":
-        return f"> {r['value']:g}: the whole grid (so is the CI's lower edge)"
+        return f"> {r['value']:g} (whole CI above on the grid)"
 
     def edge(x, s):
         return "none" if s == "below_grid" else (f">{x:g}" if s == "above_grid" else f"{x:.2f}")
@@ -442,11 +442,75 @@ def render(res, figs, total_s, machine, date):
     return "\n".join(head + body + footer(res, total_s, machine, date))
 
 
+CANDIDATES = [  # (sensitivity table, variant label prefix, what it tests)
+    ("constellation", "GPS 31 almanac (week 683, 2012) + GLONASS", "constellation size: the ~31 GPS that flew"),
+    ("antenna", "patch", "antenna limit: 100 deg patch instead of the 90 deg hemisphere"),
+    ("axis", "momentum", "cone axis placement: about K (alpha_k) instead of the velocity (alpha_max)"),
+    ("atmosphere", "gost2004", "atmosphere: GOST 2004 night minimum instead of the Table 1 density"),
+    ("margin", "0 km", "Earth-occultation margin 0 km instead of 50 km"),
+    ("window", "two", "window of two orbits instead of one"),
+    ("combined", "GPS 31", "almanac and patch antenna together"),
+]
+
+
+def candidate_table(res):
+    """Each candidate reason's shift of P (hot) at the largest error, beside the gap it would have to close."""
+    cols = [(c, pr) for c in CASES for pr in PROBLEMS]
+    header = ["candidate"] + [f"{c} {pr}" for c, pr in cols]
+    gap = ["gap: paper - SepNav cone"]
+    for c, pr in cols:
+        item = next((i for i in paper.PROBABILITIES if i["case"] == c and i["problem"] == pr and i["sep3"] == 3.0), None)
+        g = res["grid"][c].get(3.0)
+        gap.append(f"{item['value'] - g['cone'][pr]['hot'][0]:+.3f}" if item and g else "-")
+    rows = [gap]
+    for table_key, prefix, what in CANDIDATES:
+        trs = res["sens"].get(table_key, [])
+        row = [what]
+        for c, pr in cols:
+            b = base_row(trs, c)
+            v = next((r for r in trs if r["case"] == c and not r["base"] and r["label"].startswith(prefix)), None)
+            if b is None or v is None:
+                row.append("-")
+                continue
+            t, tb = v["result"]["cone"][pr]["hot"], b["result"]["cone"][pr]["hot"]
+            row.append(f"{t[0] - tb[0]:+.3f}")
+        rows.append(row)
+    sil = []
+    for c, pr in cols:
+        r = res["sil"].get(c, {}).get(3.0) if res["sil"] else None
+        sil.append(f"{r['sil'][pr]['hot'][0] - r['cone'][pr]['hot'][0]:+.3f} / "
+                   f"{r['sil'][pr]['cold'][0] - r['cone'][pr]['cold'][0]:+.3f}" if r else "-")
+    rows.append(["estimator: time-domain SIL instead of the cone (hot / cold, same trials)"] + sil)
+    return table(header, rows)
+
+
+def between_text(res):
+    """Where the paper's probabilities sit against the two estimators (hot mode), counted from the runs."""
+    inside, total = [], 0
+    for item in paper.PROBABILITIES:
+        r = res["sil"].get(item["case"], {}).get(item["sep3"]) if res["sil"] else None
+        if r is None:
+            continue
+        total += 1
+        c, sv = r["cone"][item["problem"]]["hot"], r["sil"][item["problem"]]["hot"]
+        if c[0] <= item["value"] <= sv[2]:
+            inside.append(item["key"])
+    if total == 0:
+        return "the time-domain estimator was not run at the paper's points in this plan."
+    return (f"of the {total} published probabilities at points where the SIL ran, {len(inside)} lie between the "
+            "cone's value and the SIL's upper interval edge (hot mode): the paper's method as SepNav reads it is "
+            "stricter than a real receiver, which needs only 30-180 s of tracking.")
+
+
 def gap_summary(res):
     """The main question: why the cone values are below the paper's, from the sensitivity numbers."""
     out = ["## The gap to the paper at the largest separation errors", ""]
     if not res["sens"]:
         return out + ["Sensitivity runs were not part of this plan; see the full `make reproduce` report.", ""]
+    out += ["Shift of P (hot, cone estimator, 3 sigma 3 deg/s) by each candidate reason, against the gap it would "
+            "have to close (first row; a published '>=' value taken as its bound). Sensitivity runs have their own trial "
+            "count (below); a shift smaller than about 2 x their interval half-width is not resolved.", "",
+            candidate_table(res), ""]
     rows = []
     for case in CASES:
         for pr in PROBLEMS:
@@ -458,6 +522,21 @@ def gap_summary(res):
             for key, label, p, lo, hi, d in sorted(ups, key=lambda e: -e[5])[:3]:
                 rows.append([CASES[case]["label"], pr, f"{hot[0]:.3f}", target["value"] if target else "-",
                              f"{key}: {label}", f"{p:.3f} [{lo:.3f}, {hi:.3f}]", f"{d:+.3f}"])
+    notes = ["How far each candidate can count as the paper's reason (the shifts are the table's; this is what the "
+             "paper fixes and what it leaves open):", "",
+             "- *Constellation*: the paper does not list its constellation; the real 2012 almanac (31 GPS) is data, "
+             "so its shift is a genuine correction of SepNav's nominal 24 + 24.",
+             "- *Antenna*: the paper's own rule delta_c = 180 deg - 2 alpha is a 90 deg (hemisphere) field; a "
+             "wider field is outside the paper's stated model, so its shift says how sensitive the answer is, "
+             "not what the paper did.",
+             "- *Atmosphere*: the paper's density is pinned by its Table 1 (SepNav's `implied` profile reproduces "
+             "it, section Table 1); a denser model explains the aero gap only if the paper's eq. 8 used another "
+             "density than its Table 1.",
+             "- *Cone axis*: the paper does not say how it placed the cone in its geometry; about K with alpha_k "
+             "(the spin model) instead of about the velocity with alpha_max changes the aero answer strongly.",
+             "- *Margin, window*: small against the gaps.",
+             "- *Estimator*: " + between_text(res), ""]
+    out += notes
     return out + ["The three variants that raise the probability most, per case and problem (hot mode, cone "
                   "estimator, largest separation error; every variant, including those that lower it, is in the "
                   "sensitivity tables below):", "",
