@@ -190,3 +190,19 @@ def test_the_paper_numbers_live_only_in_paper_py():
         code = "\n".join(line.split("#")[0] for line in f.read_text().splitlines())
         found = set(re.findall(r"(?<![\w.])\d+(?:\.\d+)?(?![\w.])", code)) & published
         assert not found, f"{f.name} types the paper's values {sorted(found)}"
+
+
+def test_a_corrupt_cached_summary_stops_the_tool_with_file_and_field(tiny_run, build_dir, tmp_path, capsys):
+    import shutil
+
+    cache = tmp_path / "cache"
+    shutil.copytree(tiny_run / "cache", cache)
+    victim = next((cache / "runs").glob("aero_dx010_sep3-cone-*")) / "summary.json"
+    s = json.loads(victim.read_text())
+    del s["estimators"]["cone"]["total_probability"]
+    victim.write_text(json.dumps(s))
+    rc = cli.main(["--plan", "tiny", "--build", str(build_dir), "--cache", str(cache), "--out", str(tmp_path / "r")])
+    err = capsys.readouterr().err
+    assert rc == 2
+    assert str(victim) in err and "estimators.cone.total_probability.limited.hot" in err
+    assert "Traceback" not in err
