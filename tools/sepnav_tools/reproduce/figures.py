@@ -106,6 +106,11 @@ def _prob_vs_sep(ax, res, case, problem):
         hi = np.array([grid[x]["cone"][problem][m][2] for x in xs])
         ax.plot(xs, p, "-o", ms=3, color=COLORS[m], label=f"cone, {m}")
         ax.fill_between(xs, lo, hi, color=COLORS[m], alpha=0.15)
+    alm = res.get("grid_alm", {}).get(case, {})
+    if alm:
+        xa = sorted(alm)
+        ax.plot(xa, [alm[x]["cone"][problem]["hot"][0] for x in xa], "--", color=COLORS["hot"], lw=1,
+                label="cone, hot, GPS almanac")
     sil = res["sil"].get(case, {}) if res["sil"] else {}
     for m in MODES:
         xs_s = sorted(sil)

@@ -206,9 +206,10 @@ def estimator_comparison(res):
             ""]
 
 
-def requirement_rows(res, est="cone"):
+def requirement_rows(res, est="cone", src=None):
     rows = []
-    src = res["grid"] if est == "cone" else res["sil"]
+    if src is None:
+        src = res["grid"] if est == "cone" else res["sil"]
     for case in CASES:
         grid = src.get(case, {})
         xs = sorted(grid)
@@ -256,7 +257,17 @@ def requirement_section(res):
             "lower and upper edges. 'unresolved': the two edges do not fall within one grid step of each other "
             "(more trials needed), or one is off the grid.", "",
             table(["case", "problem", "mode", "P >= 0.9: 3 sigma, deg/s", "P >= 0.95: 3 sigma, deg/s"],
-                  requirement_rows(res)), ""] + sil_requirement(res)
+                  requirement_rows(res)), ""] + alm_requirement(res) + sil_requirement(res)
+
+
+def alm_requirement(res):
+    if not res.get("grid_alm"):
+        return []
+    n = next(iter(next(iter(res["grid_alm"].values())).values()))["trials"]
+    return ["The same with the real constellation (cone estimator, GPS 31 from the 2012 almanac + GLONASS 24 "
+            f"nominal, {n} trials per point):", "",
+            table(["case", "problem", "mode", "P >= 0.9: 3 sigma, deg/s", "P >= 0.95: 3 sigma, deg/s"],
+                  requirement_rows(res, "cone", res["grid_alm"])), ""]
 
 
 def sil_requirement(res):
@@ -344,7 +355,7 @@ def paper_comparison(res):
         reason = "" if inside else req_reason(res, item, lim)
         rows.append([f"{CASES[item['case']]['label']}: separation error for P >= {item['threshold']} (hot) ({item['ref']})",
                      f"<= {item['value_deg_s']} deg/s", txt, "-", "-", "-",
-                     f"{verdict(inside)}", reason or "-"])
+                     "agrees" if inside else "**differs**", reason or "-"])
     return ["## SepNav beside every published number", "",
             "Probabilities: SepNav's cone estimator (the paper's method), hot mode, with its Wilson 95 % interval; "
             "'total': the paper's total-probability formula on the same trials; SIL: the time-domain estimator. "
@@ -378,14 +389,15 @@ def gap_reason(res, item, hot):
     if sil:
         s, sc = sil["sil"][pr]["hot"], sil["sil"][pr]["cold"]
         between = hot[0] < item["value"] <= s[2]
-        parts.append(f"the time-domain receiver (SIL) gives {s[0]:.2f} hot / {sc[0]:.2f} cold on the same kind of "
-                     "trials: the cone's rule (satellites inside the antenna field during the whole precession) is "
+        parts.append(f"the time-domain receiver (SIL, {sil['trials']} trials) gives {s[0]:.2f} hot / {sc[0]:.2f} "
+                     "cold: the cone's rule (satellites inside the antenna field during the whole precession) is "
                      "conservative against a receiver that needs only 30-180 s of tracking"
                      + ("; the paper's value lies between the two estimators" if between else ""))
+    at = "" if item["sep3"] == 3.0 else " (sensitivity runs are at 3 deg/s)"
     closers = [e for e in eff if stats.agrees(e[2], e[3], e[4], item["value"], item["relation"])]
-    big = [e for e in eff if abs(e[5]) > (hot[2] - hot[1])]
+    big = [e for e in eff if e[5] > (hot[2] - hot[1])]
     if big:
-        parts.append("sensitivity (hot, delta): " + ", ".join(f"{e[1]} {e[5]:+.2f}" for e in big[:4]))
+        parts.append(f"variants that raise P (hot, delta){at}: " + ", ".join(f"{e[1]} {e[5]:+.2f}" for e in big[:4]))
     if closers:
         parts.append("variants whose interval holds the paper's value: " + ", ".join(e[1] for e in closers[:3]))
     elif eff:

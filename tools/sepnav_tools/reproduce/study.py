@@ -29,11 +29,13 @@ class Plan:
     dispersion_samples: int
     sens_trials: int         # 0: no sensitivity runs
     sensitivity: tuple = ("atmosphere", "antenna", "constellation", "margin", "window", "axis", "combined")
+    alm_trials: int = 0      # cone grid with the real GPS almanac (requirement table); 0: not run
 
 
 PLANS = {
-    "full": Plan("full", 8000, 200, (0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0), (0.0, 1.0, 2.0, 3.0), 10000, 4000),
-    "quick": Plan("quick", 600, 12, (0.0, 1.0, 2.0, 3.0), (3.0,), 10000, 500),
+    "full": Plan("full", 8000, 200, (0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0), (0.0, 1.0, 2.0, 3.0), 10000, 4000,
+                 alm_trials=4000),
+    "quick": Plan("quick", 600, 12, (0.0, 1.0, 2.0, 3.0), (3.0,), 10000, 500, alm_trials=300),
     "tiny": Plan("tiny", 20, 0, (0.0, 3.0), (), 300, 0, ()),
 }
 
@@ -43,6 +45,12 @@ ALMANAC = "sim/data/gnss/yuma-week683-2012.alm"
 # The date itself does not matter for the geometry: each trial draws its epoch offset and Earth angle.
 ALMANAC_WEEK = 2731
 ALMANAC_TOA_S = 233472.0
+
+
+def almanac_gnss(root):
+    """[gnss] keys of the real 2012 GPS almanac (GLONASS stays nominal)."""
+    return {"gps_source": "yuma", "gps_file": str(pathlib.Path(root) / ALMANAC), "start_week": ALMANAC_WEEK,
+            "start_tow_s": ALMANAC_TOA_S}
 
 
 def sensitivity_variants(case, root):
@@ -56,8 +64,7 @@ def sensitivity_variants(case, root):
                            ("implied_day_max", {"atmosphere": {"model": "implied_day_max"}})]
     v["antenna"] = [("hemisphere, 90 deg (paper; base)", None),
                     ("patch table, 100 deg", {"antenna": {"pattern": "patch"}})]
-    alm = {"gps_source": "yuma", "gps_file": str(pathlib.Path(root) / ALMANAC), "start_week": ALMANAC_WEEK,
-           "start_tow_s": ALMANAC_TOA_S}
+    alm = almanac_gnss(root)
     v["constellation"] = [("GPS 24 nominal + GLONASS 24 nominal (base)", None),
                           ("GPS 31 almanac (week 683, 2012) + GLONASS 24 nominal", {"gnss": dict(alm)}),
                           ("GPS 31 almanac only", {"gnss": dict(alm, systems="gps")}),
@@ -138,14 +145,15 @@ def run_study(plan, root, build, cache, jobs=2, seed=1):
     res["dispersion"] = step("dispersion (Figures 2-7, 9-10, Table 2)", lambda: run_dispersions(runner, plan))
     res["table1"] = step("Table 1", lambda: {a: runner.table1(a) for a in ("implied", "gost2004", "nrlmsise00")})
 
-    def grid(xs, trials, estimator):
+    def grid(xs, trials, estimator, extra=None, tag=""):
         out = {}
         for case in CASES:
             out[case] = {}
             for sep3 in xs:
-                text = scenario_text(bases[case], sep_overrides(sep3),
-                                     f"{case}, separation error 3 sigma {sep3} deg/s (reproduction grid)")
-                d = runner.campaign(f"{case}_sep{sep3:g}", text, trials, estimator)
+                text = scenario_text(bases[case], merge(sep_overrides(sep3), extra),
+                                     f"{case}, separation error 3 sigma {sep3} deg/s (reproduction grid{tag})")
+                d = runner.campaign(f"{case}_sep{sep3:g}{tag.replace(', ', '_').replace(' ', '_')}", text, trials,
+                                    estimator)
                 out[case][sep3] = campaign_result(d, estimator == "both")
         return out
 
@@ -154,6 +162,9 @@ def run_study(plan, root, build, cache, jobs=2, seed=1):
     res["sil"] = step(f"time-domain (SIL) estimator ({plan.sil_trials} trials per point)",
                       lambda: grid(plan.sil_grid, plan.sil_trials, "both")) \
         if plan.sil_trials > 0 and plan.sil_grid else {}
+    res["grid_alm"] = step(f"cone estimator with the GPS almanac ({plan.alm_trials} trials per point)",
+                           lambda: grid(plan.grid, plan.alm_trials, "cone", {"gnss": almanac_gnss(root)}, ", almanac")) \
+        if plan.alm_trials > 0 else {}
 
     def sens():
         out = {}
