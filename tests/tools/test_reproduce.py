@@ -151,7 +151,7 @@ def test_rerun_is_served_from_the_cache(tiny_run, build_dir):
                    "--out", str(tiny_run / "report2")])
     assert rc == 0
     text = (tiny_run / "report2" / "reproduction.md").read_text()
-    assert " 0 sepnav runs computed" in text and "Sum of the wall times" in text
+    assert " 0 computed by this invocation" in text and "From an empty cache" in text
 
 
 def test_wilson_here_agrees_with_summary_json(tiny_run):

@@ -1,6 +1,7 @@
 """The study: which sepnav runs make up the reproduction, run one after another, results collected."""
 import dataclasses
 import pathlib
+import subprocess
 import time
 
 from .runner import ReproduceError, Runner, column, field, load_toml, log, number, read_csv, read_summary, \
@@ -131,10 +132,17 @@ def run_study(plan, root, build, cache, jobs=2, seed=1):
     res = {"plan": plan, "seed": seed, "jobs": jobs}
 
     def step(label, fn):
+        """Run one step; record its wall time now and the compute time its runs took when first computed."""
         t0 = time.monotonic()
+        first = len(runner.timings)
         log(f"step: {label}")
         out = fn()
-        steps.append((label, time.monotonic() - t0))
+        seen = {name for name, _, _ in runner.timings[:first]}
+        cost = {}
+        for name, dt, _ in runner.timings[first:]:
+            if name not in seen:
+                cost[name] = dt
+        steps.append((label, time.monotonic() - t0, sum(cost.values())))
         return out
 
     bases = {}
@@ -189,8 +197,19 @@ def run_study(plan, root, build, cache, jobs=2, seed=1):
     first = next(iter(next(iter(res["grid"].values())).values()))
     res["version"] = first["code_version"]
     res["steps"] = steps
+    res["tool_version"] = git_version(root)
     res["runs"] = runner.timings
     return res
+
+
+def git_version(root):
+    """`git describe --always --dirty` of the source tree (the tool's version; sepnav's is from its configure)."""
+    try:
+        p = subprocess.run(["git", "-C", str(root), "describe", "--always", "--dirty"], capture_output=True,
+                           text=True, check=False)
+        return p.stdout.strip() or "unknown"
+    except OSError:
+        return "unknown"
 
 
 def run_dispersions(runner, plan):
