@@ -398,10 +398,13 @@ def gap_reason(res, item, hot):
     big = [e for e in eff if e[5] > (hot[2] - hot[1])]
     if big:
         parts.append(f"variants that raise P (hot, delta){at}: " + ", ".join(f"{e[1]} {e[5]:+.2f}" for e in big[:4]))
+    overs = [e for e in eff if e[3] > item["value"] and e not in closers]
     if closers:
         parts.append("variants whose interval holds the paper's value: " + ", ".join(e[1] for e in closers[:3]))
     elif eff:
-        parts.append("no single sensitivity variant reaches the paper's value")
+        parts.append("no sensitivity variant's interval holds the paper's value")
+    if overs:
+        parts.append("variants that overshoot it: " + ", ".join(f"{e[1]} ({e[2]:.3f})" for e in overs[:3]))
     if not parts:
         parts.append("not separated in this mode (no sensitivity or SIL runs)")
     return "; ".join(parts)
