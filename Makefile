@@ -88,7 +88,7 @@ run: all
 # cached in build/reproduce/runs, so a rerun is incremental). QUICK=1 (or reproduce-quick): a smaller study in
 # about 10 minutes, written to build/reproduce/report-quick/ so the committed report is not replaced.
 reproduce: all
-	PYTHONPATH=$(PYPATH) $(PY) -m sepnav_tools.reproduce --build $(BUILD) --jobs 2 $(if $(QUICK),--quick)
+	PYTHONPATH=$(PYPATH) $(PY) -m sepnav_tools.reproduce --build $(BUILD) --jobs $(JOBS) $(if $(QUICK),--quick)
 
 reproduce-quick:
 	$(MAKE) --no-print-directory reproduce QUICK=1
