@@ -10,7 +10,6 @@ namespace sepnav {
 
 namespace {
 
-constexpr double kWeek = constants::kSecondsPerWeek;
 
 struct LeapStep {
     int year, month, day, gps_minus_utc;
@@ -44,28 +43,6 @@ long days_since_1970(int y, int m, int d)
     return era * 146097 + doe - 719468;
 }
 
-double gps_diff_s(const GpsTime& a, const GpsTime& b)
-{
-    return static_cast<double>(a.week - b.week) * kWeek + (a.tow_s - b.tow_s);
-}
-
-GpsTime gps_add_s(const GpsTime& t, double dt_s)
-{
-    GpsTime r = t;
-    // Split dt into whole weeks first so tow stays small and exact.
-    const double weeks = std::floor(dt_s / kWeek);
-    r.week += static_cast<int>(weeks);
-    r.tow_s += dt_s - weeks * kWeek;
-    while (r.tow_s >= kWeek) {
-        r.tow_s -= kWeek;
-        ++r.week;
-    }
-    while (r.tow_s < 0.0) {
-        r.tow_s += kWeek;
-        --r.week;
-    }
-    return r;
-}
 
 int gps_minus_utc_s(int year, int month, int day)
 {

@@ -3,6 +3,8 @@
 // resolve ~0.2 microseconds, i.e. ~1 mm of satellite motion).
 #pragma once
 
+#include <cmath>
+
 namespace sepnav {
 
 struct GpsTime {
@@ -10,10 +12,32 @@ struct GpsTime {
     double tow_s = 0.0;  // seconds of week, [0, 604800)
 };
 
-// a - b in seconds.
-double gps_diff_s(const GpsTime& a, const GpsTime& b);
+inline constexpr double kSecondsPerGpsWeek = 604800.0;
+
+// a - b in seconds. (Inline: the measurement generator calls these millions of times per trial.)
+inline double gps_diff_s(const GpsTime& a, const GpsTime& b)
+{
+    return static_cast<double>(a.week - b.week) * kSecondsPerGpsWeek + (a.tow_s - b.tow_s);
+}
+
 // t + dt seconds, normalised so that 0 <= tow < 604800.
-GpsTime gps_add_s(const GpsTime& t, double dt_s);
+inline GpsTime gps_add_s(const GpsTime& t, double dt_s)
+{
+    GpsTime r = t;
+    // Split dt into whole weeks first so tow stays small and exact.
+    const double weeks = std::floor(dt_s / kSecondsPerGpsWeek);
+    r.week += static_cast<int>(weeks);
+    r.tow_s += dt_s - weeks * kSecondsPerGpsWeek;
+    while (r.tow_s >= kSecondsPerGpsWeek) {
+        r.tow_s -= kSecondsPerGpsWeek;
+        ++r.week;
+    }
+    while (r.tow_s < 0.0) {
+        r.tow_s += kSecondsPerGpsWeek;
+        --r.week;
+    }
+    return r;
+}
 
 // GPS time of a UTC calendar instant, with the leap-second table GPS-UTC (IERS Bulletin C, 1981-2017: 18 s
 // since 2017-01-01). Dates before 1980-01-06 are rejected with GnssInputError.

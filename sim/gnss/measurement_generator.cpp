@@ -17,9 +17,10 @@ namespace {
 // truncated series for sin and cos are exact to double precision there and avoid a sincos per iteration.
 Eigen::Vector3d rotate_small(const Eigen::Vector3d& v, double th)
 {
+    // th = omega_e tau < 1e-5 rad: the series to th^3 is exact in double precision (next terms < 1e-21).
     const double t2 = th * th;
-    const double c = 1.0 - t2 / 2.0 + t2 * t2 / 24.0;
-    const double s = th * (1.0 - t2 / 6.0 + t2 * t2 / 120.0);
+    const double c = 1.0 - 0.5 * t2;
+    const double s = th * (1.0 - t2 / 6.0);
     return {c * v.x() + s * v.y(), -s * v.x() + c * v.y(), v.z()};
 }
 

@@ -2,7 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
-#include <map>
+#include <vector>
 #include <thread>
 
 #include "lcmtypes/sepnav/epoch_ack_t.hpp"
@@ -85,8 +85,15 @@ TrialRunResult run_trial(lcm::LCM& lc, TrialWorld& world, int32_t trial, const T
     const trial_t start = trial_message(world, trial, opt, trial_t::EVENT_START, n, 0, 0);
     lc.publish(SEPNAV_CH_TRIAL, &start);
 
-    std::map<int, std::pair<int, double>> sent_gps;  // prn -> (week, toe) last sent
-    std::map<int, std::pair<int, double>> sent_glo;  // slot -> (week, tb)
+    // Data set last sent, by PRN / slot (the store's entries are stable for the trial, so identity is the key).
+    std::vector<const void*> sent_gps, sent_glo;
+    auto already_sent = [](std::vector<const void*>& sent, int id, const void* e) {
+        if (id < 0) return false;
+        if (sent.size() <= static_cast<size_t>(id)) sent.resize(static_cast<size_t>(id) + 1, nullptr);
+        if (sent[static_cast<size_t>(id)] == e) return true;
+        sent[static_cast<size_t>(id)] = e;
+        return false;
+    };
     const auto wall0 = Clock::now();
     int consecutive_missed = 0;
     for (int64_t k = 0; k < n; ++k) {
@@ -98,22 +105,14 @@ TrialRunResult run_trial(lcm::LCM& lc, TrialWorld& world, int32_t trial, const T
             if (!world.assisted() && !tr.reported) continue;
             if (tr.system == GnssSystem::Gps) {
                 const GpsEphemeris* e = world.ephemerides().gps_at(tr.id, ep.gps_time);
-                if (!e) continue;
-                auto key = std::make_pair(e->week, e->toe_s);
-                auto it = sent_gps.find(tr.id);
-                if (it != sent_gps.end() && it->second == key) continue;
+                if (!e || already_sent(sent_gps, tr.id, e)) continue;
                 const gps_ephemeris_t m = to_lcm(*e, utime);
                 lc.publish(SEPNAV_CH_GPS_EPH, &m);
-                sent_gps[tr.id] = key;
             } else {
                 const GlonassEphemeris* e = world.ephemerides().glonass_at(tr.id, ep.gps_time);
-                if (!e) continue;
-                auto key = std::make_pair(e->week, e->tb_tow_s);
-                auto it = sent_glo.find(tr.id);
-                if (it != sent_glo.end() && it->second == key) continue;
+                if (!e || already_sent(sent_glo, tr.id, e)) continue;
                 const glonass_ephemeris_t m = to_lcm(*e, utime);
                 lc.publish(SEPNAV_CH_GLO_EPH, &m);
-                sent_glo[tr.id] = key;
             }
             ++out.ephemerides_published;
         }
