@@ -200,6 +200,9 @@ static void test_parser_rejects_malformed_fields(void **state)
     assert_int_equal(fsw_nmea_parse("GPGGA,253519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,", &f), -1);
     assert_int_equal(fsw_nmea_parse("GPGGA,123519", &f), -1);
     assert_int_equal(fsw_nmea_parse("GNRMC,090507.25,A,3327.12346,S,07039.50000,W,1.0,2.0,321226,,,A", &f), -1);
+    /* A negative six-character date (found by fuzz_nmea: a float-to-unsigned cast out of range). */
+    assert_int_equal(fsw_nmea_parse("GNRMC,113739.,V,,,,,,,-40063,,,N", &f), -1);
+    assert_int_equal(fsw_nmea_parse("GNRMC,113739.,V,,,,,,,1e+05,,,N", &f), -1);
     assert_int_equal(fsw_nmea_parse("GNGSA,A,4,,,,,,,,,,,,,1.0,1.0,1.0", &f), -1);
     assert_int_equal(fsw_nmea_parse("GPZDA,1,2,3", &f), FSW_NMEA_UNKNOWN);
     assert_int_equal(fsw_nmea_parse("", &f), FSW_NMEA_UNKNOWN);

@@ -534,7 +534,9 @@ int fsw_nmea_parse(const char *body, fsw_nmea_fix_t *f)
                 return -1;
             }
         }
-        if (!field(body, 9u, &a, &an) || an != 6u || !num(a, an, &v)) {
+        /* ddmmyy: six characters that must read as 0..999999 ("-40063" is six characters too: found by
+         * fuzz_nmea, the cast below would be undefined for it). */
+        if (!field(body, 9u, &a, &an) || an != 6u || !num(a, an, &v) || !(v >= 0.0 && v < 1000000.0)) {
             return -1;
         }
         {
