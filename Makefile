@@ -28,6 +28,9 @@ LCM_PREFIX = $(shell $(PY) -c 'import sysconfig; print(sysconfig.get_paths()["pu
 PYPATH     = $(BUILD)/lcmtypes/lcmtypes:$(ROOT)/tools
 export PATH := $(VENV)/bin:$(PATH)
 
+# Host build: -O3 with debug info. No fast-math, so results are bit-identical to -O2 (checked on campaign rows);
+# it makes the SIL campaign about 4 % faster (docs/performance.md). Cross builds keep their own -Os.
+HOST_OPT_FLAGS  = -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O3 -g -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O3 -g -DNDEBUG"
 CMAKE_HOST_ARGS = -G Ninja -DSEPNAV_LCM_PREFIX=$(LCM_PREFIX) -DPython3_EXECUTABLE=$(PY)
 
 .PHONY: setup setup-apt setup-venv all test test-c test-py run run-sil cross test-cross sanitize coverage bench \
@@ -66,7 +69,7 @@ $(VENV)/.stamp: tools/requirements.txt
 
 # --------------------------------------------------------------------------------------------- host build
 $(BUILD)/build.ninja: CMakeLists.txt | setup
-	cmake -S $(ROOT) -B $(BUILD) $(CMAKE_HOST_ARGS) -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake -S $(ROOT) -B $(BUILD) $(CMAKE_HOST_ARGS) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(HOST_OPT_FLAGS)
 
 all: setup $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
