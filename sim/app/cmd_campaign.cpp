@@ -61,6 +61,9 @@ void setup(CLI::App& parent)
     sub->add_option("--inject", o->inject,
                     "fault injection in the SIL estimator's loop: drop=P,corrupt=P,delay=P,reorder=P[,channels=A+B]"
                     "[,epochs=A-B][,seed=S] (docs/sil.md); trials that lose data are marked invalid");
+    sub->add_flag("--full-window", o->full_window,
+                  "SIL estimator: run every trial's whole window instead of stopping once its outcomes are decided "
+                  "(the feasible fractions, error statistics, longest outage and accuracy counts then cover the whole window)");
     sub->add_flag("--allow-code-change", o->allow_code_change,
                   "resume a folder started by another code version (its rows are kept as they are)");
     sub->add_option("--progress-interval", o->progress_interval_s, "seconds between plain progress lines")

@@ -75,6 +75,8 @@ void run(const Options& o)
     ro.verbose = o.verbose;
     ro.progress = true;
     if (!o.no_sky) {
+        // The sky shows the satellites behind the Earth too: their geometry is computed (no limb gate).
+        sil.meas.limb_gate = false;
         ro.on_epoch = [](SourceEpoch& out, const TrialWorld& world, const WorldEpoch& ep, int64_t utime,
                          int32_t trial) { out.add(SEPNAV_CH_SKY, sky_message(world, ep, utime, trial)); };
     }

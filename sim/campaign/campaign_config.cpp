@@ -46,6 +46,11 @@ void register_campaign_keys(io::ScenarioSchema& s)
                                     "grid step of the P(A | delta_c) table, deg"));
     s.add_key("campaign", int_key("sil_reference_every", d.sil_reference_every, 0, 1000000,
                                   "SIL estimator: the assessor's Ceres reference solution on every Nth epoch (0: off)"));
+    s.add_key("campaign", bool_key("sil_early_stop", d.sil_early_stop,
+                                   "SIL estimator: end a trial once its six success flags, first-feasible times and "
+                                   "first fixes are decided (the feasible fractions, error statistics, longest outage "
+                                   "and accuracy counts then cover the epochs run); false (or campaign --full-window): "
+                                   "every trial runs its whole window"));
     s.add_key("campaign", float_key("hot_s", d.hot_s, 0.0, 3600.0, "continuity of the hot mode, s", true));
     s.add_key("campaign", float_key("warm_s", d.warm_s, 0.0, 3600.0, "continuity of the warm mode, s", true));
     s.add_key("campaign", float_key("cold_s", d.cold_s, 0.0, 3600.0, "continuity of the cold mode, s", true));
@@ -78,6 +83,7 @@ CampaignConfig campaign_config_from(const io::Scenario& sc)
     c.cone_node_step_s = sc.get_float("campaign", "cone_node_step_s");
     c.cone_sat_node_step_s = sc.get_float("campaign", "cone_sat_node_step_s");
     c.delta_c_grid_step_deg = sc.get_float("campaign", "delta_c_grid_step_deg");
+    c.sil_early_stop = sc.get_bool("campaign", "sil_early_stop");
     c.sil_reference_every = static_cast<int>(sc.get_int("campaign", "sil_reference_every"));
     c.hot_s = sc.get_float("campaign", "hot_s");
     c.warm_s = sc.get_float("campaign", "warm_s");

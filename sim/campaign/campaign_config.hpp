@@ -22,6 +22,9 @@ struct CampaignConfig {
     // The assessor's Ceres cross-check on every Nth epoch of a SIL trial (0: off, the default: trials.csv keeps
     // only the fsw's outcomes, and the reference costs as much as the fsw; `sepnav sil` runs it every 30th).
     int sil_reference_every = 0;
+    // The SIL estimator's early stop (issue 15.2): a trial ends once its six success flags, first-feasible times
+    // and first fixes are decided (Assessor::decided); false runs every trial's whole window.
+    bool sil_early_stop = true;
     bool modes_given = false;  // the scenario set one of them: the SIL's fsw then uses the same thresholds
 };
 

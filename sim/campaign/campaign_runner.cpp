@@ -212,6 +212,7 @@ CampaignResult run_campaign(const CampaignOptions& opt)
     }
     sil_settings.run = TrialRunOptions::from(sil, scenario_name, opt.seed);
     sil_settings.run.reference_every = cc.sil_reference_every;
+    sil_settings.early_stop = cc.sil_early_stop && !opt.full_window;
     try {
         if (!opt.inject.empty()) sil_settings.faults = parse_fault_spec(opt.inject);
     } catch (const std::invalid_argument& e) {
@@ -234,6 +235,10 @@ CampaignResult run_campaign(const CampaignOptions& opt)
                                     (cc.modes_given ? " with the scenario's modes" : "") + " (" + cfg + ")"});
         const std::string faults = sil_settings.faults.active() ? sil_settings.faults.canonical() : "none";
         fp.sil_parts.push_back({"fault injection", faults, faults == "none" ? "none" : "--inject " + faults});
+        // Rows of the two trial lengths differ in their partial fields: a folder holds one.
+        const std::string length = sil_settings.early_stop ? "decided" : "window";
+        fp.sil_parts.push_back({"trial length", length,
+                                sil_settings.early_stop ? "decided (early stop)" : "the whole window (--full-window or sil_early_stop = false)"});
         std::string all;
         for (const FingerprintPart& p : fp.sil_parts) all += p.name + "=" + p.value + ";";
         fp.sil_inputs_fnv1a64 = hex64(fnv1a64(all));

@@ -28,6 +28,7 @@ struct CampaignOptions {
     std::string fsw_config;     // fsw_node --config file for the SIL estimator
     std::string inject;         // fault injection of the SIL estimator's loop (sil/fault_injection.hpp spec)
     bool allow_code_change = false;  // resume a folder started by another code version
+    bool full_window = false;   // the SIL estimator runs every trial's whole window (overrides sil_early_stop)
     double progress_interval_s = 10.0;  // plain progress lines (not a terminal)
     int progress = -1;          // -1 auto (isatty(stderr)), 0 plain lines, 1 bar
     bool quiet = false;         // no progress at all

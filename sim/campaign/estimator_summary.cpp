@@ -105,6 +105,20 @@ nlohmann::json sil_summary(const std::vector<const TrialRow*>& rows, std::string
     for (const auto& [why, n] : reasons) s["invalid_reasons"][why] = n;
     s["accuracy"] = accuracy_to_json(accuracy);
     s["first_fix"] = first_fix_summary(valid_cells, first_fix_cdf_csv);
+    // The early stop (issue 15.2): how many trials ended once decided, and which of their fields then cover only
+    // the epochs run (the flags, first-feasible times and first fixes are those of the whole window).
+    std::uint64_t stopped = 0;
+    double epochs_run = 0.0;
+    for (const TrialRow* r : rows) {
+        if (r->sil->stopped_at_s >= 0.0) ++stopped;
+        epochs_run += static_cast<double>(r->sil->epochs);
+    }
+    nlohmann::json es;
+    es["trials_stopped"] = stopped;
+    es["epochs_run"] = epochs_run;
+    es["partial_fields_when_stopped"] = {"sil_epochs", "sil_solutions", "sil_error_rms_*", "sil_longest_outage_*",
+                                         "sil_acc_*", "sil_limited_*", "accuracy", "first_fix.longest_outage_*"};
+    s["early_stop"] = es;
     return s;
 }
 

@@ -18,6 +18,7 @@ struct SilEstimatorSettings {
     fsw_nav_config_t fsw{};
     FaultSpec faults;  // fault injection (inactive by default)
     std::string inputs_fnv1a64;  // the fingerprint of these settings, written into each row
+    bool early_stop = true;      // end a trial once its reported outcomes are decided ([campaign] sil_early_stop)
 };
 
 class SilEstimator {
@@ -32,6 +33,7 @@ private:
     const TrialConfig& physics_;
     const SilConfig& sil_;
     const SilEstimatorSettings& settings_;
+    TrialRunOptions run_;  // settings_.run with this loop's early stop
     std::unique_ptr<FaultInjector> faults_;
     std::unique_ptr<InProcessLoop> loop_;
 };

@@ -172,6 +172,8 @@ std::vector<Column> make_columns()
     for (std::size_t k = 0; k < 2; ++k)
         c.push_back(block_column<SilCells, double>(std::string("sil_longest_outage_") + fix_kind[k] + "_s", &TrialRow::sil,
                                                    [k](SilCells& b) -> double& { return b.longest_outage_s[k]; }, num, ptime));
+    c.push_back(block_column<SilCells, double>("sil_stopped_at_s", &TrialRow::sil,
+                                               [](SilCells& b) -> double& { return b.stopped_at_s; }, num, ptime));
     const std::function<std::string(const std::string&)> text = [](const std::string& v) { return v; };
     const std::function<bool(const std::string&, std::string&)> ptext = [](const std::string& s, std::string& v) {
         v = s;
@@ -279,7 +281,8 @@ void fill_cone(TrialRow& row, const ConeOutcome& c)
     row.cone = b;
 }
 
-void fill_sil(TrialRow& row, const trial_result_t& r, const LoopAccount& loop, const std::string& inputs_fnv1a64)
+void fill_sil(TrialRow& row, const trial_result_t& r, const LoopAccount& loop, const std::string& inputs_fnv1a64,
+              double stopped_at_s)
 {
     SilCells b;
     b.valid = loop.valid();
@@ -303,6 +306,7 @@ void fill_sil(TrialRow& row, const trial_result_t& r, const LoopAccount& loop, c
         b.first_fix_s[k] = loop.have_result ? r.first_fix_s[k] : -1.0;
         b.longest_outage_s[k] = loop.have_result ? r.longest_outage_s[k] : -1.0;
     }
+    b.stopped_at_s = stopped_at_s;
     b.accuracy = accuracy_cells(load_accuracy(r));
     row.sil = b;
 }

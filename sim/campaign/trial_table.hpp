@@ -46,6 +46,10 @@ struct SilCells {
     // Without a trial result (an invalid trial) the threshold is NaN (an empty cell) and the times -1.
     double first_fix_threshold_m = 0.0;
     std::array<double, 2> first_fix_s{}, longest_outage_s{};
+    // The early stop (issue 15.2): the time of the last epoch run when the trial ended once its outcomes were
+    // decided, -1 when it ran its whole window (the feasible fractions, error statistics, longest outage and
+    // accuracy cells cover the epochs run).
+    double stopped_at_s = -1.0;
     // The loop's account (sil/lockstep.hpp): an invalid trial lost data and is never scored into P (issue 17.6).
     bool valid = true;
     int64_t answered_epochs = 0, corrupted_epochs = 0;
@@ -70,7 +74,9 @@ std::string format_number(double v);  // %.17g, "inf"/"-inf"; NaN is an empty ce
 void fill_draw(TrialRow& row, std::uint64_t seed, const std::string& scenario_fingerprint, const TrialDraw& d);
 void fill_cone(TrialRow& row, const ConeOutcome& c);
 // The assessor's result and the loop's account of the trial; inputs: the SIL inputs' fingerprint.
-void fill_sil(TrialRow& row, const trial_result_t& r, const LoopAccount& loop, const std::string& inputs_fnv1a64);
+// stopped_at_s: TrialRunResult::stopped_at_s.
+void fill_sil(TrialRow& row, const trial_result_t& r, const LoopAccount& loop, const std::string& inputs_fnv1a64,
+              double stopped_at_s = -1.0);
 AccuracyCoverage accuracy_of_row(const TrialRow& row);  // the sil_acc_* / sil_limited_* cells (issue 18)
 
 const std::vector<std::string>& trial_columns();

@@ -24,6 +24,23 @@ Eigen::Vector3d rotate_small(const Eigen::Vector3d& v, double th)
     return {c * v.x() + s * v.y(), -s * v.x() + c * v.y(), v.z()};
 }
 
+// The limb gate: the line of sight from r_rx to a point within slack_m of p_sv passes closer to the Earth's centre
+// than the polar radius, so it crosses the ellipsoid (which holds that sphere) whatever the grazing margin. The
+// distance from the centre to the segment moves by at most slack_m when its end moves by slack_m.
+bool certainly_blocked(const Eigen::Vector3d& r_rx, const Eigen::Vector3d& p_sv, double slack_m)
+{
+    using namespace constants;
+    const Eigen::Vector3d d = p_sv - r_rx;
+    const double s_star = std::clamp(-r_rx.dot(d) / d.squaredNorm(), 0.0, 1.0);
+    const double b = kWgs84A * (1.0 - kWgs84F);
+    return (r_rx + s_star * d).norm() < b - slack_m;
+}
+
+// Highest Earth-fixed speed of a navigation satellite (MEO ~3.9 km/s inertial plus omega_e r ~2 km/s; GEO/IGSO
+// less), with margin; and the slack for the light time (v tau ~ 0.4 km) and the receiver's own motion being known.
+constexpr double kLimbGateSpeedMS = 8000.0;
+constexpr double kLimbGateSlackM = 2000.0;
+
 }  // namespace
 
 double carrier_frequency_hz(GnssSystem system, int k)
@@ -60,7 +77,14 @@ MeasurementGenerator::MeasurementGenerator(const EphemerisStore& eph, const Cons
     validate(cfg_);
     for (const Constellation* c : {&gps, &glonass}) {
         std::vector<Sat> list;
-        for (const SatelliteRecord& s : c->sats) list.push_back({s.system, s.id, s.freq_channel, s.health, 0.0});
+        for (const SatelliteRecord& s : c->sats) {
+            Sat sat;
+            sat.system = s.system;
+            sat.id = s.id;
+            sat.freq_channel = s.freq_channel;
+            sat.health = s.health;
+            list.push_back(sat);
+        }
         std::sort(list.begin(), list.end(), [](const Sat& a, const Sat& b) { return a.id < b.id; });
         sats_.insert(sats_.end(), list.begin(), list.end());
     }
@@ -79,6 +103,12 @@ SatelliteTruth MeasurementGenerator::truth_for(Sat& s, SatStateInterpolator* int
     t.id = s.id;
     t.freq_channel = s.freq_channel;
     t.healthy = s.health == 0;
+    if (cfg_.limb_gate && cfg_.earth_blockage && s.have_pos &&
+        certainly_blocked(in.r_ecef_m, s.last_pos,
+                          kLimbGateSpeedMS * std::fabs(gps_diff_s(in.t, s.last_pos_t)) + kLimbGateSlackM)) {
+        t.limb_gated = true;
+        return t;
+    }
     auto state_at = [&](const GpsTime& when) {
         if (interp) return interp->state(when);
         return s.system == GnssSystem::Gps ? eph_.gps_state(s.id, when) : eph_.glonass_state(s.id, when);
@@ -113,6 +143,9 @@ SatelliteTruth MeasurementGenerator::truth_for(Sat& s, SatStateInterpolator* int
     st.clock_s += st.clock_drift * (tau_ref - tau);
     const Eigen::Vector3d s_rot = rotate_small(sv_pos, kEarthRate * tau);
     s.last_tau_s = tau;
+    s.last_pos = s_rot;
+    s.last_pos_t = in.t;
+    s.have_pos = true;
     t.signal_travel_s = tau;
     t.t_transmit = gps_add_s(in.t, -tau);
     t.ephemeris_valid = true;

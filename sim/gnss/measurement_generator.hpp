@@ -32,6 +32,13 @@ struct MeasurementConfig {
     // inside the antenna pattern arrives through the Earth). Not physical: the reading of the paper, whose
     // visibility rule is the antenna cone alone (docs/reproduction.md, the Earth-blockage variant).
     bool earth_blockage = true;
+    // Skip the light-time solution, antenna and link budget of a satellite certainly behind the Earth (the last
+    // position computed, moved by at most 8 km/s since, still puts the line of sight deep inside the polar-radius
+    // sphere). Only with earth_blockage. Its truth then carries no geometry (SatelliteTruth::limb_gated), so a
+    // viewer of the whole sky (`sepnav sil`'s sky_t) turns it off; campaigns keep it on. The satellites skipped
+    // are never reported either way: only the light-time start of a satellite that rises again differs (it
+    // converges to the same 1e-13 s tolerance).
+    bool limb_gate = true;
     AntennaPattern antenna = hemisphere_pattern(0.0);  // the paper's ideal antenna by default
     LinkBudgetConfig link;
     TrackingNoiseConfig tracking;
@@ -90,6 +97,9 @@ struct SatelliteTruth {
     double pseudorange_sigma_m = 0.0;
     double doppler_sigma_hz = 0.0;
     bool reported = false;         // visible, healthy (or allowed) and above the C/N0 floor
+    // The limb gate (MeasurementConfig::limb_gate): deep below the Earth's limb, nothing but system, id and health
+    // computed (earth_clear, visible and reported false; ephemeris_valid false: no geometry).
+    bool limb_gated = false;
 };
 
 struct GnssEpoch {
@@ -110,13 +120,17 @@ public:
 
 private:
     struct Sat {
-        GnssSystem system;
-        int id;
-        int freq_channel;
-        int health;
+        GnssSystem system = GnssSystem::Gps;
+        int id = 0;
+        int freq_channel = 0;
+        int health = 0;
         double fading_db = 0.0;
         double last_tau_s = 0.075;  // light time of the previous epoch: starts the next iteration near its root
         double last_tau_rate = 0.0; // its rate (range rate / c): extrapolated to the new epoch's first guess
+        // The limb gate (issue 15.2): the last position computed (Earth-fixed, m) and its epoch.
+        Eigen::Vector3d last_pos = Eigen::Vector3d::Zero();
+        GpsTime last_pos_t;
+        bool have_pos = false;
     };
     SatelliteTruth truth_for(Sat& s, SatStateInterpolator* interp, const ReceiverInput& in, double dt_s,
                              double rx_height_m, double iono_fraction) const;

@@ -8,6 +8,39 @@
 
 namespace sepnav {
 
+namespace {
+// One solution against the truth at its epoch: the single rule finish() and decided() share.
+struct EpochScore {
+    bool has_fix = false;  // a solved problem with truth to compare
+    double err = -1.0;     // 3-D error against truth, m (when has_fix)
+};
+
+EpochScore score_epoch(const nav_solution_t& s, const std::map<int64_t, attitude_t>& truth)
+{
+    EpochScore e;
+    // Truth at the measurement epoch: the simulator publishes attitude_t with the same utime.
+    const auto it = truth.find(s.utime);
+    e.has_fix = s.status == 0 && s.problem != nav_solution_t::PROBLEM_NONE && it != truth.end();
+    if (e.has_fix) {
+        double d2 = 0.0;
+        for (int i = 0; i < 3; ++i) {
+            const double d = s.pos_ecef_m[i] - it->second.r_ecef_m[i];
+            d2 += d * d;
+        }
+        e.err = std::sqrt(d2);
+    }
+    return e;
+}
+
+// Problem p (0 limited, 1 full) mode m feasible at this epoch; a fix serves it (a full fix serves the limited
+// problem too).
+bool feasible_in(const nav_solution_t& s, int p, int m) { return p == 0 ? s.limited_feasible[m] : s.full_feasible[m]; }
+bool serves(const nav_solution_t& s, const EpochScore& e, int p)
+{
+    return e.has_fix && s.problem >= (p == 0 ? nav_solution_t::PROBLEM_LIMITED : nav_solution_t::PROBLEM_FULL);
+}
+}  // namespace
+
 void Assessor::reset(int32_t trial)
 {
     trial_ = trial;
@@ -15,6 +48,10 @@ void Assessor::reset(int32_t trial)
     solutions_.clear();
     references_.clear();
     duplicates_ = 0;
+    stopped_at_s_ = -1.0;
+    for (bool& b : success_) b = false;
+    fixed_[0] = fixed_[1] = false;
+    decided_ = false;
 }
 
 void Assessor::on_truth(const attitude_t& a)
@@ -25,7 +62,25 @@ void Assessor::on_truth(const attitude_t& a)
 void Assessor::on_solution(const nav_solution_t& s)
 {
     if (s.trial != trial_) return;
-    if (!solutions_.emplace(s.epoch, s).second) ++duplicates_;
+    if (!solutions_.emplace(s.epoch, s).second) {
+        ++duplicates_;
+        return;
+    }
+    if (decided_ || static_cast<double>(s.utime) * 1e-6 > opt_.window_s + 1e-9) return;
+    const EpochScore e = score_epoch(s, truth_);
+    const bool within = e.has_fix && e.err <= opt_.first_fix_threshold_m;
+    fixed_[0] = fixed_[0] || within;
+    fixed_[1] = fixed_[1] || (within && s.problem == nav_solution_t::PROBLEM_FULL);
+    bool all = fixed_[0] && fixed_[1];
+    for (int p = 0; p < 2; ++p) {
+        const double threshold = p == 0 ? opt_.limited_threshold_m : opt_.full_threshold_m;
+        for (int m = 0; m < 3; ++m) {
+            bool& ok = success_[p * 3 + m];
+            ok = ok || (feasible_in(s, p, m) && serves(s, e, p) && std::isfinite(e.err) && e.err < threshold);
+            all = all && ok;
+        }
+    }
+    decided_ = all;
 }
 
 void Assessor::on_reference(int64_t epoch, int64_t utime, const Eigen::Vector3d& pos_ecef_m)
@@ -49,44 +104,32 @@ trial_result_t Assessor::finish(int64_t epochs_published, int64_t missed_epochs)
         r.first_feasible_s[k] = -1.0;
     }
     int64_t last_utime = 0;
-    FirstFixTracker first_fix[2] = {FirstFixTracker(opt_.window_s), FirstFixTracker(opt_.window_s)};  // any, full
+    const double end_s = stopped_at_s_ >= 0.0 ? std::min(stopped_at_s_, opt_.window_s) : opt_.window_s;
+    FirstFixTracker first_fix[2] = {FirstFixTracker(end_s), FirstFixTracker(end_s)};  // any, full
     for (const auto& [epoch, s] : solutions_) {
         (void)epoch;
         last_utime = std::max(last_utime, s.utime);
         const double t_s = static_cast<double>(s.utime) * 1e-6;
         if (t_s > opt_.window_s + 1e-9) continue;
         ++window_epochs;
-        // Truth at the measurement epoch: the simulator publishes attitude_t with the same utime.
-        const auto it = truth_.find(s.utime);
-        double err = -1.0;
-        const bool has_fix = s.status == 0 && s.problem != nav_solution_t::PROBLEM_NONE && it != truth_.end();
-        if (has_fix) {
-            double d2 = 0.0;
-            for (int i = 0; i < 3; ++i) {
-                const double d = s.pos_ecef_m[i] - it->second.r_ecef_m[i];
-                d2 += d * d;
-            }
-            err = std::sqrt(d2);
-        }
-        const bool within = has_fix && err <= opt_.first_fix_threshold_m;
+        const EpochScore e = score_epoch(s, truth_);
+        const bool within = e.has_fix && e.err <= opt_.first_fix_threshold_m;
         first_fix[0].add(t_s, within);
         first_fix[1].add(t_s, within && s.problem == nav_solution_t::PROBLEM_FULL);
         for (int p = 0; p < 2; ++p) {
-            const bool fix_serves = has_fix && s.problem >= (p == 0 ? nav_solution_t::PROBLEM_LIMITED
-                                                                      : nav_solution_t::PROBLEM_FULL);
+            const bool fix_serves = serves(s, e, p);
             const double threshold = p == 0 ? opt_.limited_threshold_m : opt_.full_threshold_m;
             for (int m = 0; m < 3; ++m) {
                 const int k = p * 3 + m;
-                const bool f = p == 0 ? s.limited_feasible[m] : s.full_feasible[m];
-                if (!f) continue;
+                if (!feasible_in(s, p, m)) continue;
                 ++feasible[k];
                 if (r.first_feasible_s[k] < 0.0) r.first_feasible_s[k] = t_s;
-                if (fix_serves && std::isfinite(err)) {
+                if (fix_serves && std::isfinite(e.err)) {
                     ++with_error[k];
-                    sum[k] += err;
-                    sum2[k] += err * err;
-                    emax[k] = std::max(emax[k], err);
-                    if (err < threshold) r.success[k] = true;
+                    sum[k] += e.err;
+                    sum2[k] += e.err * e.err;
+                    emax[k] = std::max(emax[k], e.err);
+                    if (e.err < threshold) r.success[k] = true;
                 }
             }
         }

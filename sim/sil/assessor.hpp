@@ -6,6 +6,10 @@
 //   feasible_fraction: feasible epochs over window epochs; error statistics over feasible epochs with a fix;
 //   first_fix_s / longest_outage_s: the time to the first fix within first_fix_threshold_m of truth, either problem
 //   and full, and the longest outage after it (sil/first_fix.hpp).
+// decided(): the trial's reported outcomes can no longer change (the campaign's early stop, issue 15.2): all six
+//   cases succeeded (so their first-feasible times are set: a success is a feasible epoch) and both first fixes
+//   within the threshold have happened. The rest of the window then moves only the feasible fractions, the error
+//   statistics, the longest outage, the accuracy counts and the reference's statistics (docs/campaign.md).
 #pragma once
 
 #include <cstdint>
@@ -35,8 +39,12 @@ public:
     void on_solution(const nav_solution_t& s);
     // An independent reference position for an epoch (Ceres, reference_fix.hpp).
     void on_reference(int64_t epoch, int64_t utime, const Eigen::Vector3d& pos_ecef_m);
+    // The trial was stopped at t_s (since separation; the last epoch run) before its window's end: the longest
+    // outage is counted up to it instead of the window's end.
+    void stopped_at(double t_s) { stopped_at_s_ = t_s; }
     // Scores what arrived. epochs_published and missed_epochs come from the lockstep publisher.
     trial_result_t finish(int64_t epochs_published, int64_t missed_epochs) const;
+    bool decided() const { return decided_; }
 
     int64_t solutions() const { return static_cast<int64_t>(solutions_.size()); }
     int64_t duplicates() const { return duplicates_; }
@@ -48,6 +56,11 @@ private:
     std::map<int64_t, nav_solution_t> solutions_;   // by epoch (a duplicate keeps the first)
     std::map<int64_t, std::pair<int64_t, Eigen::Vector3d>> references_;  // epoch -> (utime, position)
     int64_t duplicates_ = 0;
+    double stopped_at_s_ = -1.0;
+    // decided(): what on_solution has seen so far of the six successes and the two first fixes.
+    bool success_[6] = {false, false, false, false, false, false};
+    bool fixed_[2] = {false, false};
+    bool decided_ = false;
 };
 
 }  // namespace sepnav

@@ -1,5 +1,6 @@
 #include "sil/assessor_node.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "lcmtypes/sepnav/attitude_t.hpp"
@@ -67,6 +68,9 @@ void AssessorNode::on_trial(const lcm::ReceiveBuffer* rbuf, const std::string& c
         active_ = true;
     } else if (t.event == trial_t::EVENT_END && active_ && t.trial == trial_) {
         const auto missed = static_cast<int64_t>(trial_param(t, "missed_epochs", 0.0));
+        // A trial stopped once decided (the campaign's early stop): its outage counts up to the last epoch run.
+        const double stopped = trial_param(t, "stopped_at_s", -1.0);
+        if (std::isfinite(stopped) && stopped >= 0.0) assessor_.stopped_at(stopped);
         last_ = assessor_.finish(t.num_epochs, missed);
         lc_.publish(SEPNAV_CH_TRIAL_RESULT, &last_);
         ++trials_scored_;

@@ -28,6 +28,8 @@ public:
     int64_t trials_scored() const { return trials_scored_; }
     int64_t decode_errors() const { return decode_errors_; }
     const trial_result_t& last_result() const { return last_; }
+    // The running trial's reported outcomes can no longer change (Assessor::decided; the campaign's early stop).
+    bool decided() const { return active_ && assessor_.decided(); }
 
 private:
     template <class MessageType>

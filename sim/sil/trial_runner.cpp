@@ -41,6 +41,7 @@ trial_t TrialWorldSource::message(int8_t event, int64_t epochs, int64_t missed, 
     params.emplace_back("first_fix_threshold_m", opt_.first_fix_threshold_m);
     params.emplace_back("missed_epochs", static_cast<double>(missed));
     params.emplace_back("reference_every", static_cast<double>(opt_.reference_every));
+    if (event == trial_t::EVENT_END && stopped_at_s_ >= 0.0) params.emplace_back("stopped_at_s", stopped_at_s_);
     for (const auto& [name, value] : params) {
         t.param_name.push_back(name);
         t.param_value.push_back(value);
@@ -59,7 +60,11 @@ trial_t TrialWorldSource::end_message(const LoopAccount& a)
 
 bool TrialWorldSource::next(SourceEpoch& out)
 {
-    if (k_ >= world_.num_epochs()) return false;
+    if (k_ >= world_.num_epochs() || stopped_at_s_ >= 0.0) return false;
+    if (k_ > 0 && opt_.decided && opt_.decided()) {
+        stopped_at_s_ = last_t_s_;
+        return false;
+    }
     const int64_t k = k_++;
     progress_.update(static_cast<double>(k));
     auto already_sent = [](std::vector<const void*>& sent, int id, const void* e) {
@@ -74,6 +79,7 @@ bool TrialWorldSource::next(SourceEpoch& out)
     out = SourceEpoch{};
     out.index = k;
     out.t_s = ep.t_s;
+    last_t_s_ = ep.t_s;
     // Ephemerides in force at this epoch not yet sent: every satellite of the constellations when assisted,
     // otherwise the satellites reported this epoch.
     for (const auto& tr : ep.gnss.truth) {
@@ -112,6 +118,7 @@ TrialRunResult run_trial(const LoopBus& bus, TrialWorld& world, int32_t trial, c
     const LockstepRun run = engine.run(source, observer);
     TrialRunResult out;
     out.loop = run.account;
+    out.stopped_at_s = source.stopped_at_s();
     if (run.account.have_result) {
         out.result = run.result;
     } else {

@@ -28,6 +28,10 @@ struct TrialRunOptions {
     // Called for each epoch after its attitude_t is queued, before its measurements: extra truth for viewers
     // (`sepnav sil` adds sky_t here, sil/sky_message.hpp); unset in campaigns.
     std::function<void(SourceEpoch&, const TrialWorld&, const WorldEpoch&, int64_t utime, int32_t trial)> on_epoch;
+    // The campaign's early stop (issue 15.2): asked before every epoch after the first; true ends the trial there,
+    // its trial_t end carrying stopped_at_s (the last epoch's time). The campaign asks its in-process assessor
+    // (AssessorNode::decided); unset, a trial runs its whole window.
+    std::function<bool()> decided;
     bool verbose = false;
     bool progress = false;         // a progress line on stderr for a long trial (io/progress_line.hpp)
 
@@ -38,6 +42,7 @@ struct TrialRunOptions {
 struct TrialRunResult {
     trial_result_t result{};   // the assessor's (when loop.have_result; else zeros, with the loop's counts)
     LoopAccount loop;          // the engine's account of every epoch, and whether the trial is valid
+    double stopped_at_s = -1.0;  // the early stop's last epoch, s since separation (-1: the whole window ran)
 };
 
 // The TrialWorld's epochs as the engine's source.
@@ -48,6 +53,7 @@ public:
     trial_t start_message() override;
     bool next(SourceEpoch& out) override;
     trial_t end_message(const LoopAccount& account) override;
+    double stopped_at_s() const { return stopped_at_s_; }
 
 private:
     trial_t message(int8_t event, int64_t epochs, int64_t missed, int64_t utime) const;
@@ -55,6 +61,8 @@ private:
     int32_t trial_;
     const TrialRunOptions& opt_;
     int64_t k_ = 0;
+    double last_t_s_ = 0.0;      // time of the last epoch given
+    double stopped_at_s_ = -1.0; // set when opt.decided ended the trial
     io::ProgressLine progress_;  // silent unless opt.progress and the trial runs long
     // Data set last sent, by PRN / slot (the store's entries are stable for the trial, so identity is the key).
     std::vector<const void*> sent_gps_, sent_glo_;

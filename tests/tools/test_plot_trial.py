@@ -274,6 +274,12 @@ def test_campaign_trial_is_run_again_and_matches_its_row(build_dir, tmp_path):
     assert notes[0].startswith("WARNING: the rerun differs") and "sil_first_fix_full_s: rerun" in notes[0]
     # an empty threshold cell (a campaign trial that lost its trial_result_t) is not compared
     assert "equal trials.csv" in plot_trial.compare_with_row(p, dict(row, sil_first_fix_threshold_m=""))[0]
+    # a trial the campaign stopped once decided: its longest outage (up to the stop) is not compared, the rest is
+    stopped = dict(row, sil_stopped_at_s="200", sil_longest_outage_any_s="0", sil_longest_outage_full_s="0")
+    notes = plot_trial.compare_with_row(p, stopped)
+    assert "equal trials.csv" in notes[0] and "stopped this trial at 200 s" in notes[0]
+    notes = plot_trial.compare_with_row(p, dict(stopped, sil_first_fix_full_s="12345"))
+    assert notes[0].startswith("WARNING: the rerun differs")
 
 
 # ------------------------------------------------------------------------------------------ errors

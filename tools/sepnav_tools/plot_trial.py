@@ -425,14 +425,23 @@ def compare_with_row(panels: TrialPanels, row: dict | None) -> list[str]:
             if c["success"] != want_ok or c["first_feasible_s"] != want_first:
                 diffs.append(f"{problem} {mode}: rerun {c['success']}/{c['first_feasible_s']} s, "
                              f"campaign {want_ok}/{want_first} s")
+    # A trial the campaign stopped once decided (issue 15.2, sil_stopped_at_s >= 0) has its longest outage counted
+    # up to the stop only; the rerun runs the whole window.
+    stopped = bool(row.get("sil_stopped_at_s")) and float(row["sil_stopped_at_s"]) >= 0.0
     for key, col in FIRST_FIX_COLUMNS.items():
+        if stopped and key.startswith("longest_outage"):
+            continue
         # an empty cell: the campaign's trial lost its trial_result_t (invalid), nothing to compare
         if row.get(col) and float(row[col]) != res["first_fix"][key]:
             diffs.append(f"{col}: rerun {res['first_fix'][key]}, campaign {row[col]}")
     if diffs:
         return ["WARNING: the rerun differs from the campaign's row (another code version or fsw config?): "
                 + "; ".join(diffs)]
-    return ["campaign row: the rerun's six outcomes, first-feasible times and time to first fix equal trials.csv"]
+    note = "campaign row: the rerun's six outcomes, first-feasible times and time to first fix equal trials.csv"
+    if stopped:
+        note += (f" (the campaign stopped this trial at {float(row['sil_stopped_at_s']):g} s, once decided: its longest"
+                 " outage covers the epochs run and is not compared)")
+    return [note]
 
 
 def rerun_campaign_trial(folder: pathlib.Path, trial: int, build: pathlib.Path, log: pathlib.Path,

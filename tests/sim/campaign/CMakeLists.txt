@@ -1,9 +1,9 @@
 # Campaign tests (issue 6): Wilson interval, the cone estimator's P(A | delta_c), determinism over jobs, resume;
 # (issue 17) the resume fingerprint, and a campaign under fault injection; the worker threads (no trial lost, no hang);
-# (issue 14) time to first fix.
+# (issue 14) time to first fix; (issue 15.2) the early stop against the whole window, the limb gate.
 foreach(t test_campaign_wilson_and_cone test_campaign_runner_deterministic_and_resumable
     test_campaign_resume_fingerprint test_campaign_fault_injection test_campaign_trial_scheduler
-    test_campaign_first_fix)
+    test_campaign_first_fix test_campaign_early_stop)
   sepnav_add_cmocka_test(NAME ${t} SOURCES ${t}.cpp LIBS sepnav_sim_campaign LABELS sim TIMEOUT 300)
   target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/sim)
   # One scratch folder per test: ctest -j runs them side by side.
@@ -12,6 +12,8 @@ foreach(t test_campaign_wilson_and_cone test_campaign_runner_deterministic_and_r
     SEPNAV_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sim/scenarios")
   sepnav_cxx_warnings(${t})
 endforeach()
+# 3 cases x 500 trials in both trial lengths: about 4.5 min on 2 free cores, longer beside other tests.
+set_tests_properties(test_campaign_early_stop PROPERTIES TIMEOUT 1800)
 
 # The command: table output, --json, exit status 2 naming file:line:key for a bad scenario.
 sepnav_add_cmocka_test(NAME test_sepnav_campaign_cli SOURCES test_sepnav_campaign_cli.cpp
