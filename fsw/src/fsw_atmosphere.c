@@ -1,5 +1,6 @@
 /* Ionosphere (Klobuchar) and troposphere delay models. */
 #include "fsw_atmosphere.h"
+#include "fsw/fsw_config.h"
 #include "fsw/fsw_constants.h"
 #include "fsw/fsw_lsq.h"
 #include "fsw_math.h"
@@ -87,7 +88,7 @@ double fsw_tropo_zenith_m(int model, double sin_lat, double height_m, double max
     if (t_k < 216.65) {
         t_k = 216.65;
     }
-    const double rh = 0.5 * fsw_exp(-6.396e-4 * h);
+    const double rh = FSW_TROPO_REL_HUMIDITY * fsw_exp(-6.396e-4 * h);
     const double e_hpa = 6.108 * rh * fsw_exp((17.15 * t_k - 4684.0) / (t_k - 38.45));
     const double cos_2lat = 1.0 - 2.0 * sin_lat * sin_lat;
     const double zhd = 0.0022768 * p_hpa / (1.0 - 0.00266 * cos_2lat - 0.00028e-3 * h);

@@ -9,7 +9,8 @@
  *
  * Weights w_i = 1 / sigma_i^2 (weight_model):
  *   FSW_WEIGHT_CN0 (spacecraft default): sigma_i = the satellite's sigma_m (from its C/N0, fsw_nav_step);
- *   FSW_WEIGHT_ELEVATION (ground): sigma_i^2 = g (a^2 + b^2 / sin^2(el_i)) + (k I_i)^2 (g = 4 for GLONASS, else 1),
+ *   FSW_WEIGHT_ELEVATION (ground): sigma_i^2 = g (a^2 + b^2 / sin(el_i)) + (t / (sin(el_i) + 0.1))^2 + (k I_i)^2
+ *     (g = 4 for GLONASS, else 1; t = FSW_SAAS_ERR_M while the Saastamoinen troposphere is applied, else 0),
  *     el_i the elevation at the
  *     current estimate (so re-evaluated each iteration, as the troposphere is), held at >= 3 deg, I_i the Klobuchar
  *     delay applied to satellite i (0 without it), k = FSW_KLOBUCHAR_ERR_FRAC (fsw_pr_weight.c); while the estimate
@@ -240,6 +241,9 @@ static void lsq_accumulate(const fsw_lsq_sat_t *sats, int n, int skip, const fsw
         site_at(x, opt, &site);
     }
     const int ma = (m == 3) ? 4 : m; /* rows accumulated */
+    /* The Saastamoinen model's error is part of the variance while that troposphere is applied here. */
+    const int saas = elw && atmo && opt->tropo_enable && opt->tropo_model == FSW_TROPO_SAASTAMOINEN &&
+                     site.tropo_zen_m > 0.0;
     for (int i = 0; i < n; ++i) {
         if (i == skip) {
             continue;
@@ -263,7 +267,7 @@ static void lsq_accumulate(const fsw_lsq_sat_t *sats, int n, int skip, const fsw
         const double w = elw ? 1.0 / fsw_pr_variance_elevation(opt->sigma_el_a_m, opt->sigma_el_b_m,
                                                                 -(site.f.u[0] * hrow[0] + site.f.u[1] * hrow[1] +
                                                                   site.f.u[2] * hrow[2]),
-                                                                iono, glo)
+                                                                iono, glo, saas)
                              : 1.0 / ((double)s->sigma_m * (double)s->sigma_m);
         for (int a = 0; a < ma; ++a) {
             const double wa = w * hrow[a];

@@ -179,7 +179,7 @@ static void test_accuracy_limited_problem_carries_the_held_clock(void **state)
     assert_int_equal(fsw_lsq_position(sats, 3, &opt, &pr, &res), FSW_E_RANGE);
 }
 
-/* Ground weights (weight_model 1): the covariance follows var_i = a^2 + b^2 / max(sin el_i, sin 3 deg)^2 (GPS, no
+/* Ground weights (weight_model 1): the covariance follows var_i = a^2 + b^2 / max(sin el_i, sin 3 deg) (GPS, no
  * ionosphere applied), with the elevations computed here from the test geometry (geodetic up at the truth). */
 static void test_accuracy_ground_elevation_weighting(void **state)
 {
@@ -208,7 +208,7 @@ static void test_accuracy_ground_elevation_weighting(void **state)
         const double se = (d[0] * ax[2][0] + d[1] * ax[2][1] + d[2] * ax[2][2]) / r;
         low += se < 0.2;
         const double sf = se > sin(3.0 * DEG) ? se : sin(3.0 * DEG);
-        var[i] = 2.0 * 2.0 + 4.0 * 4.0 / (sf * sf);
+        var[i] = 2.0 * 2.0 + 4.0 * 4.0 / sf;
     }
     assert_true(low >= 1); /* the geometry has a satellite below 11.5 deg, where the 1/sin term dominates */
     fsw_lsq_options_t opt;

@@ -19,10 +19,10 @@
 static void test_saastamoinen_standard_atmosphere(void **state)
 {
     (void)state;
-    /* Sea level at 45 deg: hydrostatic zenith delay 0.0022768 * 1013.25 hPa = 2.3070 m; the wet part of the 50 %
-     * humid standard atmosphere (e = 8.6 hPa at 288.15 K) adds about 0.09 m. */
+    /* Sea level at 45 deg: hydrostatic zenith delay 0.0022768 * 1013.25 hPa = 2.3070 m; the wet part of the 70 %
+     * humid standard atmosphere (FSW_TROPO_REL_HUMIDITY; e = 11.9 hPa at 288.15 K) adds about 0.12 m. */
     const double z = fsw_tropo_saastamoinen_m(45.0 * DEG, 0.0, 90.0 * DEG, 50e3);
-    assert_true(z > 2.307 + 0.07 && z < 2.307 + 0.11);
+    assert_true(z > 2.307 + 0.10 && z < 2.307 + 0.14);
     /* 1 / sin el mapping */
     assert_true(fabs(fsw_tropo_saastamoinen_m(45.0 * DEG, 0.0, 30.0 * DEG, 50e3) - 2.0 * z) < 1e-9);
     /* the hydrostatic part depends on latitude through the gravity term: slightly larger at the poles */

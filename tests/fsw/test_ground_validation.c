@@ -1,6 +1,6 @@
 /* The ground receiver's weights and validation (issue 19 item 2): the elevation variance model
- * sigma^2 = a^2 + b^2 / sin^2(el) (values, floor, use in the least squares only near the ground), the chi-square
- * threshold's false-alarm rate against an independent chi-square tail, and the GDOP limit. */
+ * sigma^2 = a^2 + b^2 / sin(el) + (t / (sin(el) + 0.1))^2 + (k I)^2 (values, floor, use in the least squares only
+ * near the ground), the chi-square threshold's false-alarm rate against an independent chi-square tail, and the GDOP limit. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -17,21 +17,27 @@
 static void test_elevation_variance_values_and_floor(void **state)
 {
     (void)state;
-    assert_true(fabs(fsw_pr_variance_elevation(2.4, 1.5, 1.0, 0.0, 0) - (5.76 + 2.25)) < 1e-12);
-    assert_true(fabs(fsw_pr_variance_elevation(2.4, 1.5, 0.5, 0.0, 0) - (5.76 + 9.0)) < 1e-12); /* 30 deg: b^2 / 0.25 */
-    assert_true(fabs(fsw_pr_variance_elevation(0.3, 0.3, sin(15.0 * DEG), 0.0, 0) -
-                     (0.09 + 0.09 / (sin(15.0 * DEG) * sin(15.0 * DEG)))) < 1e-12);
+    const double s15 = sin(15.0 * DEG);
+    assert_true(fabs(fsw_pr_variance_elevation(2.4, 1.5, 1.0, 0.0, 0, 0) - (5.76 + 2.25)) < 1e-12);
+    assert_true(fabs(fsw_pr_variance_elevation(2.4, 1.5, 0.5, 0.0, 0, 0) - (5.76 + 4.5)) < 1e-12); /* 30 deg: b^2 / 0.5 */
+    /* RTKLIB 2.4.2's defaults at 15 deg: 100^2 (0.003^2 + 0.003^2 / sin(el)) + 0.3^2 code bias + URA 2.4^2 */
+    assert_true(fabs(fsw_pr_variance_elevation(sqrt(5.76 + 0.09 + 0.09), 0.3, s15, 0.0, 0, 0) -
+                     (0.09 + 0.09 / s15 + 0.09 + 5.76)) < 1e-12);
+    /* ... plus the Saastamoinen model's error (0.3 / (sin(el) + 0.1))^2 while that troposphere is applied */
+    assert_true(fabs(fsw_pr_variance_elevation(0.3, 0.3, s15, 0.0, 0, 1) -
+                     (0.09 + 0.09 / s15 + 0.09 / ((s15 + 0.1) * (s15 + 0.1)))) < 1e-12);
     /* the broadcast ionosphere's error: half the delay applied (FSW_KLOBUCHAR_ERR_FRAC) */
-    assert_true(fabs(fsw_pr_variance_elevation(2.4, 1.5, 1.0, 6.0, 0) - (5.76 + 2.25 + 9.0)) < 1e-12);
+    assert_true(fabs(fsw_pr_variance_elevation(2.4, 1.5, 1.0, 6.0, 0, 0) - (5.76 + 2.25 + 9.0)) < 1e-12);
     /* below 3 deg (and below the horizon, at an estimate far off) the variance is the one at 3 deg: finite */
-    const double v3 = fsw_pr_variance_elevation(2.4, 1.5, sin(3.0 * DEG), 0.0, 0);
-    assert_true(fsw_pr_variance_elevation(2.4, 1.5, sin(1.0 * DEG), 0.0, 0) == v3);
-    assert_true(fsw_pr_variance_elevation(2.4, 1.5, -0.5, 0.0, 0) == v3);
-    assert_true(v3 > 5.76 + 2.25 / (0.0524 * 0.0524) * 0.99 && isfinite(v3));
-    /* GLONASS: the code terms FSW_GROUND_GLO_SIGMA_SCALE (2) times larger, the ionosphere's not */
-    assert_true(fabs(fsw_pr_variance_elevation(2.4, 1.5, 1.0, 6.0, 1) - (4.0 * (5.76 + 2.25) + 9.0)) < 1e-12);
-    /* b = 0: constant */
-    assert_true(fsw_pr_variance_elevation(3.0, 0.0, 0.1, 0.0, 0) == 9.0);
+    const double v3 = fsw_pr_variance_elevation(2.4, 1.5, sin(3.0 * DEG), 0.0, 0, 1);
+    assert_true(fsw_pr_variance_elevation(2.4, 1.5, sin(1.0 * DEG), 0.0, 0, 1) == v3);
+    assert_true(fsw_pr_variance_elevation(2.4, 1.5, -0.5, 0.0, 0, 1) == v3);
+    assert_true(v3 > 5.76 + 2.25 / 0.0524 * 0.99 && isfinite(v3));
+    /* GLONASS: the code terms FSW_GROUND_GLO_SIGMA_SCALE (2) times larger, the ionosphere's and troposphere's not */
+    assert_true(fabs(fsw_pr_variance_elevation(2.4, 1.5, 1.0, 6.0, 1, 1) - (4.0 * (5.76 + 2.25) + 9.0 + 0.09 / 1.21)) <
+                1e-12);
+    /* b = 0 without the troposphere: constant */
+    assert_true(fsw_pr_variance_elevation(3.0, 0.0, 0.1, 0.0, 0, 0) == 9.0);
 }
 
 /* Regularised upper incomplete gamma Q(s, x) (the chi-square tail is Q(dof/2, t/2)): the series of P for x < s + 1,
@@ -88,8 +94,8 @@ static void test_chi2_threshold_false_alarm_rate(void **state)
     }
 }
 
-/* Eight satellites over a ground site, noise-free ranges with a 15 m error on the lowest one. */
-static int ground_case(double height_m, fsw_lsq_sat_t sats[8], tc_truth_t *t)
+/* Eight satellites over a ground site, noise-free ranges with an error of err_m on the lowest one. */
+static int ground_case_err(double height_m, fsw_lsq_sat_t sats[8], tc_truth_t *t, double err_m)
 {
     tg_rng_t rng = {41};
     t->bias_m = 1234.0;
@@ -111,8 +117,13 @@ static int ground_case(double height_m, fsw_lsq_sat_t sats[8], tc_truth_t *t)
             low = i;
         }
     }
-    sats[low].pr_m += 15.0;
+    sats[low].pr_m += err_m;
     return low;
+}
+
+static int ground_case(double height_m, fsw_lsq_sat_t sats[8], tc_truth_t *t)
+{
+    return ground_case_err(height_m, sats, t, 15.0);
 }
 
 static void ground_options(fsw_lsq_options_t *o, int weight_model)
@@ -138,13 +149,14 @@ static void test_elevation_weights_in_the_least_squares(void **state)
     ground_options(&o, FSW_WEIGHT_CN0);
     assert_int_equal(fsw_lsq_position(sats, 8, &o, &pr, &r0), FSW_OK);
     ground_options(&o, FSW_WEIGHT_ELEVATION);
-    o.sigma_el_a_m = 1.0;
-    o.sigma_el_b_m = 1.0;
+    o.sigma_el_a_m = 0.1;
+    o.sigma_el_b_m = 3.0;
     assert_int_equal(fsw_lsq_position(sats, 8, &o, &pr, &r1), FSW_OK);
     const double e0 = tc_dist(r0.pos_m, t.rx), e1 = tc_dist(r1.pos_m, t.rx);
-    print_message("15 m on the lowest satellite: equal weights %.3f m, elevation weights (1 m, 1 m) %.3f m\n", e0, e1);
+    print_message("15 m on the lowest satellite: equal weights %.3f m, elevation weights (0.1 m, 3 m) %.3f m\n", e0, e1);
     assert_true(e0 > 1.0);
-    assert_true(e1 < 0.6 * e0);
+    /* sigma^2 grows as 1 / sin(el): the lowest satellite's weight is at most sin(el_low) / sin(el_high) of another's */
+    assert_true(e1 < 0.75 * e0);
 
     /* b = 0 and a = the satellites' sigma_m (3 m): the same weights, so the same fix and chi-square. */
     ground_options(&o, FSW_WEIGHT_ELEVATION);
@@ -204,8 +216,9 @@ static void test_gdop_limit_and_chi2_refusals(void **state)
     o.gdop_max = g;
     assert_int_equal(fsw_lsq_position(sats, 8, &o, &pr, &r), FSW_OK);
 
-    /* With the elevation weights the 15 m error on a low satellite is within a^2 + b^2/sin^2(el) at 1e-3; a 150 m
+    /* With the default elevation weights a 5 m error on a low satellite is within its variance at 1e-3; a 150 m
      * error is not, and exclusion removes exactly that satellite. */
+    ground_case_err(40.0, sats, &t, 5.0);
     ground_options(&o, FSW_WEIGHT_ELEVATION);
     o.chi2_enable = 1;
     o.fde_enable = 0;

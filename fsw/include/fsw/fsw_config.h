@@ -129,11 +129,12 @@
 #define FSW_DEFAULT_CHI2_Z 3.0902 /* one-sided normal quantile of the chi-square test: false alarm 1e-3 */
 #endif
 /* Elevation weight model of ground receivers (off in the spacecraft default, FSW_WEIGHT_CN0; docs/fsw.md):
- * sigma^2 = a^2 + b^2 / sin^2(el) + (k I)^2, the error budget RTKLIB 2.4.2 uses for single point positioning by
- * default, not fitted to any data set. a: the elevation-independent part, URA index 0 (2.4 m) with RTKLIB's two
- * 0.3 m code terms, sqrt(2.4^2 + 2 0.3^2) = 2.44 m; b: its code term growing with the slant path and the Saastamoinen
- * error (0.3 m each), sqrt(2) 0.3 = 0.42 m; k: the broadcast ionosphere's error, half the Klobuchar delay I applied
- * (RTKLIB's ERR_BRDCI). */
+ * sigma^2 = g (a^2 + b^2 / sin(el)) + (t / (sin(el) + 0.1))^2 + (k I)^2, the error budget RTKLIB 2.4.2's single
+ * point positioning uses by default (its code error model, the ephemeris URA, the code bias, the Saastamoinen and
+ * broadcast-ionosphere variances), not fitted to any data set. a: the elevation-independent part, URA index 0
+ * (2.4 m) with RTKLIB's 0.3 m code bias and 0.3 m code floor, sqrt(2.4^2 + 2 0.3^2) = 2.44 m; b: its code term
+ * over sin(el), 0.3 m (100 x 0.003 m); t = FSW_SAAS_ERR_M, the Saastamoinen model's error, while that troposphere
+ * is applied; k = FSW_KLOBUCHAR_ERR_FRAC, half the Klobuchar delay I applied (RTKLIB's ERR_BRDCI). */
 #ifndef FSW_DEFAULT_WEIGHT_MODEL
 #define FSW_DEFAULT_WEIGHT_MODEL 0
 #endif
@@ -141,9 +142,15 @@
 #define FSW_DEFAULT_SIGMA_EL_A_M 2.44
 #endif
 #ifndef FSW_DEFAULT_SIGMA_EL_B_M
-#define FSW_DEFAULT_SIGMA_EL_B_M 0.42
+#define FSW_DEFAULT_SIGMA_EL_B_M 0.30
 #endif
 /* Compile-time, not settings: the state has no room for more runtime settings within its 8 KiB budget. */
+#ifndef FSW_SAAS_ERR_M
+#define FSW_SAAS_ERR_M 0.3 /* error of the Saastamoinen model at the zenith, m (mapped by 1 / (sin(el) + 0.1)) */
+#endif
+#ifndef FSW_TROPO_REL_HUMIDITY
+#define FSW_TROPO_REL_HUMIDITY 0.7 /* Saastamoinen's standard atmosphere: relative humidity at sea level (RTKLIB's) */
+#endif
 #ifndef FSW_KLOBUCHAR_ERR_FRAC
 #define FSW_KLOBUCHAR_ERR_FRAC 0.5 /* error of the broadcast ionosphere: this fraction of its delay */
 #endif

@@ -89,14 +89,15 @@ void test_replay_holds_rtklib_at_10_and_15_deg(void**)
                      "3-D %.3f m, 95%% %.3f m; sepnav - RTKLIB 3-D RMS %.3f m on %ld epochs\n",
                      p.mask, c.a.fixes, c.a.all.rms_h_m, c.a.all.rms_u_m, c.a.all.rms_3d_m, c.a.all.p95_3d_m,
                      c.a.all.max_3d_m, c.b.fixes, c.b.all.rms_3d_m, c.b.all.p95_3d_m, c.a_minus_b.rms_3d_m, c.both_fixed);
-        // At least as many valid epochs as RTKLIB; 3-D RMS and 95th percentile within 5 % of RTKLIB's (measured
-        // +4.1 % / +3.8 % at 10 deg, +3.0 % / +3.4 % at 15 deg: docs/replay.md "Against RTKLIB" says why not yet
-        // "no worse"); epoch by epoch within 0.3 m RMS of RTKLIB's fixes.
+        // At least as many valid epochs as RTKLIB; 3-D RMS and 95th percentile within 1 % of RTKLIB's (measured
+        // +0.0 % / -0.5 % at 10 deg, +0.08 % / +0.6 % at 15 deg: docs/replay.md "Against RTKLIB"); epoch by epoch
+        // within 0.2 m RMS of RTKLIB's fixes (0.143 / 0.146 m, nearly all of it the first epoch, where the fsw has no
+        // previous fix to take the mask from and uses one satellite more).
         assert_true(c.a.fixes >= c.b.fixes);
         assert_int_equal(c.both_fixed, c.b.fixes);
-        assert_true(c.a.all.rms_3d_m <= 1.05 * c.b.all.rms_3d_m);
-        assert_true(c.a.all.p95_3d_m <= 1.05 * c.b.all.p95_3d_m);
-        assert_true(c.a_minus_b.rms_3d_m < 0.3);
+        assert_true(c.a.all.rms_3d_m <= 1.01 * c.b.all.rms_3d_m);
+        assert_true(c.a.all.p95_3d_m <= 1.01 * c.b.all.p95_3d_m);
+        assert_true(c.a_minus_b.rms_3d_m < 0.2);
         // Every epoch RTKLIB solved the fsw solved too, and what it refused it refused for a stated reason: at 15 deg
         // the last epochs' five satellites give GDOP above the ground limit 30, reported with the refusal.
         assert_int_equal(c.only_b, 0);
@@ -108,16 +109,16 @@ void test_replay_holds_rtklib_at_10_and_15_deg(void**)
     }
 }
 
-// The replay's own statistics at both masks, pinned to half a millimetre: measured on 0e07769 (before issue 15's
-// speed work: the trigonometry-free local frame, look angles and Klobuchar, one pass less per fix) and unchanged by
-// it, so a change of the arithmetic that moves the fixes shows here (docs/performance.md, tools/bench/fsw_epoch_bench.sh).
+// The replay's own statistics at both masks, pinned to half a millimetre: measured after issue 19.2's RTKLIB error
+// budget (sigma^2 = a^2 + b^2 / sin(el) + Saastamoinen and Klobuchar variances, 70 % humidity), so a change of the
+// arithmetic that moves the fixes shows here (docs/performance.md, tools/bench/fsw_epoch_bench.sh).
 struct Pinned {
     int mask;
     long fixes;
     double h_rms, u_rms, rms_3d, p95_3d, max_3d;
 };
-const Pinned kPinned[2] = {{10, 120, 1.082551, 1.584430, 1.918941, 2.683476, 2.997603},
-                           {15, 115, 1.248975, 2.279922, 2.599612, 2.891782, 17.226617}};
+const Pinned kPinned[2] = {{10, 120, 1.076201, 1.497548, 1.844142, 2.571886, 2.899819},
+                           {15, 115, 1.241337, 2.201222, 2.527112, 2.814446, 17.097895}};
 
 void test_replay_statistics_do_not_move(void**)
 {
