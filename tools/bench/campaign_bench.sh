@@ -3,6 +3,9 @@
 # with the visibility sampling step; the SIL estimator's trials per second at 1 Hz and 2 Hz (budget: 10^4
 # one-orbit trials at 1 Hz within 10 minutes on 2 cores). Argument: the build dir. Outputs go to a temporary
 # folder that is removed at the end. Set CAMPAIGN_BENCH_SIL_TRIALS to change the SIL budget run (default 10000).
+# Issue 15.2: the same SIL run with both estimators, early stop (the default) and --full-window; with
+# CAMPAIGN_BENCH_BASELINE=PATH (a sepnav binary of an older tree) also that binary on the same trials, so the ratio
+# is measured in one run (CAMPAIGN_BENCH_BASELINE_TRIALS, default 2000: cost is linear in trials).
 set -euo pipefail
 build=${1:?build dir}
 here=$(cd "$(dirname "$0")/../.." && pwd)
@@ -44,4 +47,14 @@ timed "sil spin_sep3, 2 Hz, one orbit, 2 jobs" $nsmall "$sepnav" campaign --scen
   --jobs 2 --estimator sil --quiet --out "$tmp/sil2"
 timed "sil spin_sep3, 1 Hz, one orbit, 2 jobs (budget: 10^4 in 600 s)" $nsil "$sepnav" campaign --scenario "$sc/spin_sep3.toml" \
   --trials $nsil --jobs 2 --estimator sil --quiet --out "$tmp/sil1"
+# Issue 15.2: both estimators, the early stop against the whole window and against an older binary.
+timed "both estimators spin_sep3, 1 Hz, early stop, 2 jobs (budget: 10^4 in 150 s)" $nsil "$sepnav" campaign \
+  --scenario "$sc/spin_sep3.toml" --trials $nsil --jobs 2 --estimator both --quiet --out "$tmp/both"
+nbase=${CAMPAIGN_BENCH_BASELINE_TRIALS:-2000}
+timed "both estimators spin_sep3, 1 Hz, --full-window, 2 jobs" $nbase "$sepnav" campaign \
+  --scenario "$sc/spin_sep3.toml" --trials $nbase --jobs 2 --estimator both --quiet --full-window --out "$tmp/bothfw"
+if [ -n "${CAMPAIGN_BENCH_BASELINE:-}" ]; then
+  timed "both estimators spin_sep3, 1 Hz, baseline $CAMPAIGN_BENCH_BASELINE, 2 jobs" $nbase "$CAMPAIGN_BENCH_BASELINE" \
+    campaign --scenario "$sc/spin_sep3.toml" --trials $nbase --jobs 2 --estimator both --quiet --out "$tmp/bothbase"
+fi
 echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"

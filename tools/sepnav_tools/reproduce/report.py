@@ -398,8 +398,6 @@ def first_fix_section(res, figs):
                     minutes(pc["first_fix_full"]["p90"]),
                     minutes(pc["first_fix_full"]["p95"]),
                     f"{ff.never_fixed['full']} of {n}",
-                    minutes(pc["longest_outage_full"]["p50"]),
-                    minutes(pc["longest_outage_full"]["p95"]),
                 ]
             )
     cdf_figs = " ".join(
@@ -429,7 +427,9 @@ def first_fix_section(res, figs):
         "",
         "Percentiles in minutes with 95 % order-statistic intervals (summary.json `estimators.sil.first_fix`; "
         "'beyond the window' where the percentile falls among the trials that never fixed, '-' an end the sample "
-        "cannot bound); the longest outage after the first full fix is over the trials that fixed:",
+        "cannot bound). The campaigns stop a trial once its outcomes are decided (docs/campaign.md, \"Early stop\"), "
+        "so the longest outage after the first fix is not reported here: it needs whole windows "
+        "(`sepnav campaign --full-window`, summary.json `estimators.sil.first_fix.longest_outage_*`):",
         "",
         table(
             [
@@ -440,8 +440,6 @@ def first_fix_section(res, figs):
                 "90th",
                 "95th",
                 "never full",
-                "longest outage after it, median",
-                "95th",
             ],
             pct_rows,
         ),
