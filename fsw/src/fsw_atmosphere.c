@@ -88,8 +88,8 @@ double fsw_tropo_zenith_m(int model, double sin_lat, double height_m, double max
     if (t_k < 216.65) {
         t_k = 216.65;
     }
-    const double rh = FSW_TROPO_REL_HUMIDITY * fsw_exp(-6.396e-4 * h);
-    const double e_hpa = 6.108 * rh * fsw_exp((17.15 * t_k - 4684.0) / (t_k - 38.45));
+    /* the same humidity at every height, as RTKLIB's standard atmosphere (fsw_atmosphere.h) */
+    const double e_hpa = 6.108 * FSW_TROPO_REL_HUMIDITY * fsw_exp((17.15 * t_k - 4684.0) / (t_k - 38.45));
     const double cos_2lat = 1.0 - 2.0 * sin_lat * sin_lat;
     const double zhd = 0.0022768 * p_hpa / (1.0 - 0.00266 * cos_2lat - 0.00028e-3 * h);
     const double zwd = 0.002277 * (1255.0 / t_k + 0.05) * e_hpa;

@@ -33,8 +33,9 @@ double fsw_tropo_m(double height_m, double el, double max_height_m);
 /* Saastamoinen tropospheric delay in metres: hydrostatic zenith delay 0.0022768 P / (1 - 0.00266 cos 2 lat -
  * 0.00028 h_km) and wet zenith delay 0.002277 (1255 / T + 0.05) e (Saastamoinen 1972; P, e in hPa, T in K) of the
  * standard atmosphere at the receiver height (P = 1013.25 (1 - 2.2557e-5 h)^5.2568, T = 288.15 - 0.0065 h held at
- * 216.65 K above the tropopause, relative humidity FSW_TROPO_REL_HUMIDITY (70 %) decaying as exp(-6.396e-4 h), water vapour pressure by
- * the Magnus-type formula), mapped by 1 / sin el (el held at >= 3 deg). Zero at or above max_height_m or where
+ * 216.65 K above the tropopause, relative humidity FSW_TROPO_REL_HUMIDITY (70 %) at every height as
+ * RTKLIB's tropmodel takes it (no exp(-6.396e-4 h) decay: on the GEONET hour the decay left SepNav 17 mm above
+ * RTKLIB in height), water vapour pressure by the Magnus-type formula), mapped by 1 / sin el (el held at >= 3 deg). Zero at or above max_height_m or where
  * the standard atmosphere has no pressure left (44.3 km). */
 double fsw_tropo_saastamoinen_m(double lat, double height_m, double el, double max_height_m);
 

@@ -23,6 +23,10 @@ static void test_saastamoinen_standard_atmosphere(void **state)
      * humid standard atmosphere (FSW_TROPO_REL_HUMIDITY; e = 11.9 hPa at 288.15 K) adds about 0.12 m. */
     const double z = fsw_tropo_saastamoinen_m(45.0 * DEG, 0.0, 90.0 * DEG, 50e3);
     assert_true(z > 2.307 + 0.10 && z < 2.307 + 0.14);
+    /* The standard atmosphere's value at GEONET 0759 (35.16 deg, 68.38 m, el 30 deg), from the published formulas with
+     * the humidity held at 70 % at every height (RTKLIB's tropmodel; with its 273.16 K it is 0.14 mm more): 4.815200 m.
+     * The exp(-6.396e-4 h) humidity decay SepNav used before gives 4.805171 m. */
+    assert_true(fabs(fsw_tropo_saastamoinen_m(35.16 * DEG, 68.38, 30.0 * DEG, 50e3) - 4.815200) < 2e-6);
     /* 1 / sin el mapping */
     assert_true(fabs(fsw_tropo_saastamoinen_m(45.0 * DEG, 0.0, 30.0 * DEG, 50e3) - 2.0 * z) < 1e-9);
     /* the hydrostatic part depends on latitude through the gravity term: slightly larger at the poles */

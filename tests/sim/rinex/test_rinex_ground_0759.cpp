@@ -89,15 +89,22 @@ void test_replay_holds_rtklib_at_10_and_15_deg(void**)
                      "3-D %.3f m, 95%% %.3f m; sepnav - RTKLIB 3-D RMS %.3f m on %ld epochs\n",
                      p.mask, c.a.fixes, c.a.all.rms_h_m, c.a.all.rms_u_m, c.a.all.rms_3d_m, c.a.all.p95_3d_m,
                      c.a.all.max_3d_m, c.b.fixes, c.b.all.rms_3d_m, c.b.all.p95_3d_m, c.a_minus_b.rms_3d_m, c.both_fixed);
-        // At least as many valid epochs as RTKLIB; 3-D RMS and 95th percentile within 1 % of RTKLIB's (measured
-        // +0.0 % / -0.5 % at 10 deg, +0.08 % / +0.6 % at 15 deg: docs/replay.md "Against RTKLIB"); epoch by epoch
-        // within 0.2 m RMS of RTKLIB's fixes (0.143 / 0.146 m, nearly all of it the first epoch, where the fsw has no
-        // previous fix to take the mask from and uses one satellite more).
+        // At least as many valid epochs as RTKLIB; 3-D RMS no worse, 95th percentile no worse than the reference
+        // coordinate resolves (1 mm): measured 1.833 / 2.554 m against 1.844 / 2.586 m at 10 deg, 2.516 / 2.7984 m
+        // against 2.525 / 2.7981 m at 15 deg (docs/replay.md "Against RTKLIB"). Epoch by epoch within 2 mm of
+        // RTKLIB's fixes (measured 0.7 / 1.5 mm) except the first epoch, where the fsw has no previous fix to take
+        // the mask from and uses one satellite more (1.58 m from RTKLIB's, and 1.2 m nearer the reference).
         assert_true(c.a.fixes >= c.b.fixes);
         assert_int_equal(c.both_fixed, c.b.fixes);
-        assert_true(c.a.all.rms_3d_m <= 1.01 * c.b.all.rms_3d_m);
-        assert_true(c.a.all.p95_3d_m <= 1.01 * c.b.all.p95_3d_m);
+        assert_true(c.a.all.rms_3d_m <= c.b.all.rms_3d_m);
+        assert_true(c.a.all.p95_3d_m <= c.b.all.p95_3d_m + 0.001);
         assert_true(c.a_minus_b.rms_3d_m < 0.2);
+        bool first = true;
+        for (const CompareRow& r : c.rows) {
+            if (!(r.fix_a && r.fix_b)) continue;
+            if (!first) assert_true(r.a_minus_b.norm() < 0.002);
+            first = false;
+        }
         // Every epoch RTKLIB solved the fsw solved too, and what it refused it refused for a stated reason: at 15 deg
         // the last epochs' five satellites give GDOP above the ground limit 30, reported with the refusal.
         assert_int_equal(c.only_b, 0);
@@ -110,15 +117,15 @@ void test_replay_holds_rtklib_at_10_and_15_deg(void**)
 }
 
 // The replay's own statistics at both masks, pinned to half a millimetre: measured after issue 19.2's RTKLIB error
-// budget (sigma^2 = a^2 + b^2 / sin(el) + Saastamoinen and Klobuchar variances, 70 % humidity), so a change of the
+// budget (sigma^2 = a^2 + b^2 / sin(el) + Saastamoinen and Klobuchar variances, 70 % humidity at every height), so a change of the
 // arithmetic that moves the fixes shows here (docs/performance.md, tools/bench/fsw_epoch_bench.sh).
 struct Pinned {
     int mask;
     long fixes;
     double h_rms, u_rms, rms_3d, p95_3d, max_3d;
 };
-const Pinned kPinned[2] = {{10, 120, 1.076201, 1.497548, 1.844142, 2.571886, 2.899819},
-                           {15, 115, 1.241337, 2.201222, 2.527112, 2.814446, 17.097895}};
+const Pinned kPinned[2] = {{10, 120, 1.075370, 1.484173, 1.832810, 2.554404, 2.882837},
+                           {15, 115, 1.240937, 2.188848, 2.516144, 2.798427, 17.078725}};
 
 void test_replay_statistics_do_not_move(void**)
 {
