@@ -175,16 +175,31 @@ static int counter_ahead(const fsw_lcm_node_t *node, const sepnav_gnss_measureme
     return (double)(m->epoch - node->last_epoch) > allowed;
 }
 
+/* One encoded answer (n bytes in node->tx, or the encoder's negative status) onto the node's bus: its lcm_t, or the
+ * detached node's publish hook. Encoded once either way, so both carry the same bytes. */
+static void send(fsw_lcm_node_t *node, const char *channel, int n)
+{
+    if (n < 0) {
+        node->stats.encode_errors++; /* cannot happen below sizeof tx: the messages' arrays are bounded */
+        return;
+    }
+    if (node->publish) {
+        (void)node->publish(node->publish_user, channel, node->tx, (unsigned int)n);
+    } else {
+        (void)lcm_publish(node->lcm, channel, node->tx, (unsigned int)n);
+    }
+}
+
 static void answer(fsw_lcm_node_t *node, const sepnav_gnss_measurements_t *m)
 {
     if (node->nmea) write_nmea(node, m);
     sepnav_channel_state_t chans[FSW_MAX_CHANNELS];
     sepnav_channel_status_t cs;
     fsw_lcm_channels_from_output(m, &node->out, chans, &cs);
-    sepnav_channel_status_t_publish(node->lcm, SEPNAV_CH_CHANNELS, &cs);
+    send(node, SEPNAV_CH_CHANNELS, sepnav_channel_status_t_encode(node->tx, 0, (int)sizeof node->tx, &cs));
     sepnav_nav_solution_t sol;
     fsw_lcm_from_output(m, &node->out, &sol);
-    sepnav_nav_solution_t_publish(node->lcm, SEPNAV_CH_NAV_SOLUTION, &sol);
+    send(node, SEPNAV_CH_NAV_SOLUTION, sepnav_nav_solution_t_encode(node->tx, 0, (int)sizeof node->tx, &sol));
     node->stats.solutions_published++;
     node->answered_epoch = m->epoch;
     node->answered_time.week = m->week;
@@ -260,10 +275,9 @@ static void on_meas(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
     sepnav_gnss_measurements_t_decode_cleanup(&m);
 }
 
-int fsw_lcm_node_start(fsw_lcm_node_t *node, lcm_t *lc, const fsw_nav_config_t *cfg)
+static int node_init(fsw_lcm_node_t *node, const fsw_nav_config_t *cfg)
 {
     memset(node, 0, sizeof *node);
-    node->lcm = lc;
     node->cfg = *cfg;
     fsw_status_t st = fsw_nav_init(&node->nav, cfg);
     if (st != FSW_OK) return (int)st;
@@ -273,6 +287,14 @@ int fsw_lcm_node_start(fsw_lcm_node_t *node, lcm_t *lc, const fsw_nav_config_t *
     node->last_epoch = -1;
     node->answered_epoch = -1;
     node->leap_s = 18; /* GPS - UTC since 2017-01-01 (IERS Bulletin C) */
+    return 0;
+}
+
+int fsw_lcm_node_start(fsw_lcm_node_t *node, lcm_t *lc, const fsw_nav_config_t *cfg)
+{
+    const int st = node_init(node, cfg);
+    if (st != 0) return st;
+    node->lcm = lc;
     /* Raw subscriptions, so an undecodable message is counted here instead of only printed by LCM. */
     node->subs[0] = lcm_subscribe(lc, SEPNAV_CH_TRIAL, on_trial, node);
     node->subs[1] = lcm_subscribe(lc, SEPNAV_CH_GPS_EPH, on_gps_eph, node);
@@ -285,10 +307,38 @@ int fsw_lcm_node_start(fsw_lcm_node_t *node, lcm_t *lc, const fsw_nav_config_t *
     return 0;
 }
 
+int fsw_lcm_node_start_detached(fsw_lcm_node_t *node, fsw_lcm_publish_fn publish, void *user,
+                                const fsw_nav_config_t *cfg)
+{
+    if (publish == NULL) return (int)FSW_E_NULL;
+    const int st = node_init(node, cfg);
+    if (st != 0) return st;
+    node->publish = publish;
+    node->publish_user = user;
+    return 0;
+}
+
+void fsw_lcm_node_receive(fsw_lcm_node_t *node, const char *channel, const void *data, unsigned int size)
+{
+    lcm_recv_buf_t rbuf;
+    memset(&rbuf, 0, sizeof rbuf);
+    rbuf.data = (void *)(uintptr_t)data; /* the handlers only read it */
+    rbuf.data_size = size;
+    if (strcmp(channel, SEPNAV_CH_GNSS_MEAS) == 0) {
+        on_meas(&rbuf, channel, node);
+    } else if (strcmp(channel, SEPNAV_CH_GPS_EPH) == 0) {
+        on_gps_eph(&rbuf, channel, node);
+    } else if (strcmp(channel, SEPNAV_CH_GLO_EPH) == 0) {
+        on_glo_eph(&rbuf, channel, node);
+    } else if (strcmp(channel, SEPNAV_CH_TRIAL) == 0) {
+        on_trial(&rbuf, channel, node);
+    }
+}
+
 void fsw_lcm_node_stop(fsw_lcm_node_t *node)
 {
     for (int i = 0; i < 4; ++i) {
-        if (node->subs[i]) lcm_unsubscribe(node->lcm, node->subs[i]);
+        if (node->subs[i] && node->lcm) lcm_unsubscribe(node->lcm, node->subs[i]);
         node->subs[i] = NULL;
     }
 }
@@ -306,7 +356,8 @@ void fsw_lcm_node_stats_json(const fsw_lcm_node_stats_t *s, FILE *out)
              FSW_STAT(epochs_missed),
              FSW_STAT(epoch_jumps),     FSW_STAT(time_refused),        FSW_STAT(time_resyncs),
              FSW_STAT(foreign_trial),   FSW_STAT(trial_repeats),       FSW_STAT(trial_rejected),
-             FSW_STAT(obs_dropped),     FSW_STAT(trials),              FSW_STAT(nmea_sentences)};
+             FSW_STAT(obs_dropped),     FSW_STAT(trials),              FSW_STAT(nmea_sentences),
+             FSW_STAT(encode_errors)};
 #undef FSW_STAT
     fputc('{', out);
     for (size_t i = 0; i < sizeof v / sizeof v[0]; ++i) {

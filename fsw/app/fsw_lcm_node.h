@@ -50,10 +50,18 @@ typedef struct fsw_lcm_node_stats {
     uint64_t trials;            /* trials started (each a cold start of the module) */
     uint64_t fixes;             /* epochs with a fix (status FSW_OK) */
     uint64_t nmea_sentences;    /* sentences written to node->nmea */
+    uint64_t encode_errors;     /* answers that did not fit the node's encode buffer (not sent) */
 } fsw_lcm_node_stats_t;
 
+/* Where the node's answers go when it is not on an lcm_t of its own (fsw_lcm_node_start_detached): the channel
+ * and the message's encoded bytes (the same bytes lcm_publish would carry). Returns 0 when taken. */
+typedef int (*fsw_lcm_publish_fn)(void *user, const char *channel, const void *data, unsigned int size);
+
 typedef struct fsw_lcm_node {
-    lcm_t *lcm;
+    lcm_t *lcm;                  /* the bus it subscribed on (NULL when detached) */
+    fsw_lcm_publish_fn publish;  /* detached: where its answers go */
+    void *publish_user;
+    uint8_t tx[4096];            /* the answer being encoded (a nav_solution_t is about 800 bytes) */
     fsw_nav_config_t cfg;
     fsw_nav_state_t nav;         /* the current trial */
     fsw_glo_node_t glo_nodes[FSW_GLO_EPH_SLOTS]; /* lent to nav: GLONASS states from the last integration node */
@@ -81,6 +89,14 @@ typedef struct fsw_lcm_node {
 /* Initialises node with cfg on lc (not owned) and subscribes. Returns 0, or the fsw_status_t of a bad cfg. */
 int fsw_lcm_node_start(fsw_lcm_node_t *node, lcm_t *lc, const fsw_nav_config_t *cfg);
 void fsw_lcm_node_stop(fsw_lcm_node_t *node);
+/* The same node without an lcm_t (an in-process bus in user space: sim/sil/bus.hpp): nothing is subscribed, the
+ * caller hands every message of the four input channels to fsw_lcm_node_receive and the answers go to publish.
+ * Returns 0, or the fsw_status_t of a bad cfg. */
+int fsw_lcm_node_start_detached(fsw_lcm_node_t *node, fsw_lcm_publish_fn publish, void *user,
+                                const fsw_nav_config_t *cfg);
+/* One received message, as the node's LCM subscriptions would hand it over (a channel it does not read is
+ * ignored). */
+void fsw_lcm_node_receive(fsw_lcm_node_t *node, const char *channel, const void *data, unsigned int size);
 
 /* Writes the counters as one line of JSON ({"meas_received": ..., ...}), for the process's exit report and tests. */
 void fsw_lcm_node_stats_json(const fsw_lcm_node_stats_t *s, FILE *out);

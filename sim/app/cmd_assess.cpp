@@ -23,7 +23,8 @@ void run(const Options& o)
 {
     lcm::LCM lc(o.lcm_url);
     if (!lc.good()) throw UsageError("assess: cannot open LCM '" + o.lcm_url + "'");
-    AssessorNode node(lc);
+    const std::unique_ptr<Bus> bus = Bus::over(lc);
+    AssessorNode node(*bus);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     int64_t printed = 0;

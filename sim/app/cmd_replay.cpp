@@ -1,5 +1,5 @@
 // sepnav replay: RINEX observation and navigation files through the flight module, scored against a reference
-// (docs/replay.md). In-process (memq://, the same fsw LCM adapter fsw_node runs) by default; with --lcm udpm://...
+// (docs/replay.md). In-process (a local bus, the same fsw LCM adapter fsw_node runs) by default; with --lcm udpm://...
 // an fsw_node inside the same private network namespace answers.
 #include <cmath>
 #include <cstdio>

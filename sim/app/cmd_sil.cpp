@@ -1,5 +1,5 @@
 // sepnav sil: run trials through the software-in-the-loop. Without --lcm (or with memq://) the fsw and the
-// assessor run in this process on one memq:// instance; with a udpm URL this process is the simulator only and
+// assessor run in this process on one local bus (sil/bus.hpp); with a udpm URL this process is the simulator only and
 // the fsw_node and `sepnav assess` processes answer (tools/sil_run starts all three in a private namespace).
 // Exit status 3 (kExitInvalidTrials) when a trial's loop lost data: that trial is printed as invalid.
 #include <cstdio>
@@ -86,7 +86,8 @@ void run(const Options& o)
     std::unique_ptr<FaultInjector> faults;
     if (spec.active()) faults = std::make_unique<FaultInjector>(spec, o.seed);
     std::unique_ptr<InProcessLoop> loop;
-    std::unique_ptr<lcm::LCM> bus;
+    std::unique_ptr<lcm::LCM> lc;
+    std::unique_ptr<Bus> bus;
     std::unique_ptr<LogTap> tap;
     LoopBus where;
     if (in_process) {
@@ -97,12 +98,13 @@ void run(const Options& o)
         where = loop->bus();
     } else {
         if (!o.fsw_config.empty()) throw UsageError("sil: --fsw-config is for the in-process mode; give it to fsw_node");
-        bus = std::make_unique<lcm::LCM>(o.lcm_url);
-        if (!bus->good()) throw UsageError("sil: cannot open LCM '" + o.lcm_url + "'");
+        lc = std::make_unique<lcm::LCM>(o.lcm_url);
+        if (!lc->good()) throw UsageError("sil: cannot open LCM '" + o.lcm_url + "'");
+        bus = Bus::over(*lc);
         // The simulator logs what it sees on the bus: in lockstep, all of an epoch's messages arrive before it goes
         // on, so the log is complete (a separate logger process can fall behind and drop).
         if (!o.log.empty()) tap = std::make_unique<LogTap>(*bus, o.log);
-        where.lcm = bus.get();
+        where.bus = bus.get();
     }
 
     nlohmann::json all = nlohmann::json::array();
@@ -156,7 +158,7 @@ void setup(CLI::App& parent)
     sub->add_option("--trials", o->trials, "number of trials")->check(CLI::PositiveNumber);
     sub->add_option("--first-trial", o->first_trial, "index of the first trial")->check(CLI::NonNegativeNumber);
     sub->add_option("--seed", o->seed, "campaign seed: trial i's draws depend only on (seed, i)");
-    sub->add_option("--lcm", o->lcm_url, "LCM URL: memq:// (default, in-process) or udpm://... (inside tools/netns_run)");
+    sub->add_option("--lcm", o->lcm_url, "LCM URL: memq:// (default: in-process, on a local bus) or udpm://... (inside tools/netns_run)");
     sub->add_option("--log", o->log, "write every message on the bus to this LCM log file (both modes)");
     sub->add_option("--fsw-config", o->fsw_config, "fsw configuration file (fsw_node --config format), in-process");
     sub->add_option("--duration", o->duration_s, "trial window in s (overrides [sil] duration_s; 0: one orbit)");

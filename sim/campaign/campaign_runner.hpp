@@ -1,5 +1,5 @@
 // The Monte Carlo campaign (issue 6): trials 0..N-1 of a scenario, each depending only on (seed, trial), run on J
-// worker threads (each with its own in-process SIL loop: memq:// is private to one lcm_t), resumable from the
+// worker threads (each with its own in-process SIL loop on its own local bus), resumable from the
 // output folder, with a progress bar on a terminal and periodic lines otherwise.
 //
 // Output folder:

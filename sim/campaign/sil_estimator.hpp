@@ -1,6 +1,6 @@
 // The campaign's SIL estimator: the time-domain simulation of a trial with the real fsw module, through the same
-// lockstep engine as `sepnav sil` (sim/sil: TrialWorld -> in-process memq loop -> assessor). One per worker
-// thread: it owns its loop (memq:// is private to one lcm_t) and its fault injector.
+// lockstep engine as `sepnav sil` (sim/sil: TrialWorld -> in-process loop on a local bus -> assessor). One per worker
+// thread: it owns its loop (its own local bus) and its fault injector.
 #pragma once
 
 #include <cstdint>

@@ -2,7 +2,7 @@
 // owns the folder; it shares its setup (or its error) and the pending trials (as their partial rows, so a rank
 // can complete a row with a missing estimator) with every rank; rank r computes pending[n] for n mod K == r on its
 // own threads; at the end every rank's rows (or its error) go to rank 0. Each worker thread owns a TrialWorker
-// (its atmosphere model, its in-process SIL loop: memq:// is private to one lcm_t).
+// (its atmosphere model, its in-process SIL loop on its own local bus).
 #pragma once
 
 #include <cstdint>

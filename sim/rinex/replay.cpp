@@ -463,10 +463,11 @@ ReplaySummary run_replay(const ReplayOptions& opt, const std::function<void(cons
     sum.glonass_ephemerides = static_cast<long>(nav.glonass.size());
     RinexSource source(opt, nav, sum, on_epoch);
 
-    // The fsw: the adapter in this process on memq://, or an fsw_node answering on another URL.
+    // The fsw: the adapter in this process on a local bus, or an fsw_node answering on another URL.
     const bool in_process = opt.lcm_url.empty() || opt.lcm_url.rfind("memq://", 0) == 0;
     std::unique_ptr<InProcessLoop> loop;
-    std::unique_ptr<lcm::LCM> bus;
+    std::unique_ptr<lcm::LCM> lc;
+    std::unique_ptr<Bus> bus;
     LoopBus where;
     if (in_process) {
         InProcessOptions io;
@@ -475,9 +476,10 @@ ReplaySummary run_replay(const ReplayOptions& opt, const std::function<void(cons
         loop = std::make_unique<InProcessLoop>(io);
         where = loop->bus();
     } else {
-        bus = std::make_unique<lcm::LCM>(opt.lcm_url);
-        if (!bus->good()) throw std::runtime_error("replay: cannot open LCM '" + opt.lcm_url + "'");
-        where.lcm = bus.get();
+        lc = std::make_unique<lcm::LCM>(opt.lcm_url);
+        if (!lc->good()) throw std::runtime_error("replay: cannot open LCM '" + opt.lcm_url + "'");
+        bus = Bus::over(*lc);
+        where.bus = bus.get();
     }
     LockstepOptions lo;
     lo.answer = AnswerSignal::Solution;

@@ -3,6 +3,7 @@ add_library(sepnav_sim_sil STATIC
   accuracy_coverage.cpp
   assessor.cpp
   assessor_node.cpp
+  bus.cpp
   fault_injection.cpp
   first_fix.cpp
   fsw_config_file.cpp

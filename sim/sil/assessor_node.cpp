@@ -28,7 +28,7 @@ double trial_param(const trial_t& t, const std::string& name, double fallback)
     return fallback;
 }
 
-AssessorNode::AssessorNode(lcm::LCM& lc, std::string name, bool report_undecodable)
+AssessorNode::AssessorNode(Bus& lc, std::string name, bool report_undecodable)
     : lc_(lc), name_(std::move(name)), report_undecodable_(report_undecodable)
 {
     subs_[0] = lc_.subscribe(SEPNAV_CH_TRIAL, &AssessorNode::on_trial, this);
@@ -37,7 +37,6 @@ AssessorNode::AssessorNode(lcm::LCM& lc, std::string name, bool report_undecodab
     subs_[3] = lc_.subscribe(SEPNAV_CH_GPS_EPH, &AssessorNode::on_gps_eph, this);
     subs_[4] = lc_.subscribe(SEPNAV_CH_GLO_EPH, &AssessorNode::on_glo_eph, this);
     subs_[5] = lc_.subscribe(SEPNAV_CH_GNSS_MEAS, &AssessorNode::on_measurements, this);
-    for (auto* s : subs_) s->setQueueCapacity(1000);
 }
 
 AssessorNode::~AssessorNode()

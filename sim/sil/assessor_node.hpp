@@ -1,4 +1,4 @@
-// The assessor on an LCM bus: subscribes to trial events, truth and nav solutions, acknowledges each solution
+// The assessor on a bus (sil/bus.hpp): subscribes to trial events, truth and nav solutions, acknowledges each solution
 // (SEPNAV_ACK, the lockstep signal) and publishes trial_result_t at the trial's end. The window and thresholds
 // come from the trial_t start message's parameters (window_s, full_threshold_m, limited_threshold_m,
 // first_fix_threshold_m), so the
@@ -8,11 +8,11 @@
 #include <cstdint>
 #include <string>
 
-#include <lcm/lcm-cpp.hpp>
 
 #include "lcmtypes/sepnav/epoch_ack_t.hpp"
 #include "lcmtypes/sepnav/trial_t.hpp"
 #include "sil/assessor.hpp"
+#include "sil/bus.hpp"
 #include "sil/reference_fix.hpp"
 
 namespace sepnav {
@@ -20,7 +20,7 @@ namespace sepnav {
 class AssessorNode {
 public:
     // report_undecodable: print each undecodable message on stderr (they are counted either way).
-    AssessorNode(lcm::LCM& lc, std::string name = "assessor", bool report_undecodable = true);
+    AssessorNode(Bus& lc, std::string name = "assessor", bool report_undecodable = true);
     ~AssessorNode();
     AssessorNode(const AssessorNode&) = delete;
     AssessorNode& operator=(const AssessorNode&) = delete;
@@ -41,7 +41,7 @@ private:
     void on_glo_eph(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
     void on_measurements(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
 
-    lcm::LCM& lc_;
+    Bus& lc_;
     std::string name_;
     bool report_undecodable_ = true;
     Assessor assessor_;
@@ -54,7 +54,7 @@ private:
     int64_t reference_every_ = 30;       // reference solution on every Nth epoch (0: never)
     std::optional<Eigen::Vector3d> last_reference_;
     int64_t last_reference_epoch_ = -1;
-    lcm::Subscription* subs_[6] = {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr};
+    Bus::Subscription* subs_[6] = {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr};
 };
 
 // Parameter of a trial_t by name, or fallback.

@@ -1,9 +1,10 @@
-// Mode (b) of the SIL: simulator, fsw and assessor in one process on memq://. The fsw is the same C adapter the
-// fsw_node process runs (fsw/app/fsw_lcm_node), so both modes exchange the same encoded messages. Optionally every
+// Mode (b) of the SIL: simulator, fsw and assessor in one process on a local bus (sil/bus.hpp: a FIFO in user
+// space, no system call per message). The fsw is the same C adapter the fsw_node process runs
+// (fsw/app/fsw_lcm_node, detached from lcm_t), so both modes exchange the same encoded messages. Optionally every
 // message is also written to an LCM log file.
 //
-// Normally all three share one memq bus. When fault injection is to reach the fsw's own outputs
-// (SEPNAV_NAV_SOLUTION, SEPNAV_CHANNELS), the fsw gets a private memq bus and a relay carries its inputs to it
+// Normally all three share one bus. When fault injection is to reach the fsw's own outputs
+// (SEPNAV_NAV_SOLUTION, SEPNAV_CHANNELS), the fsw gets a private bus and a relay carries its inputs to it
 // and its outputs, through the injector's FswOutput gate, back to the shared bus.
 #pragma once
 
@@ -11,9 +12,8 @@
 #include <string>
 #include <vector>
 
-#include <lcm/lcm-cpp.hpp>
-
 #include "sil/assessor_node.hpp"
+#include "sil/bus.hpp"
 #include "sil/fault_injection.hpp"
 #include "sil/lockstep.hpp"
 #include "sil/log_tap.hpp"
@@ -24,18 +24,23 @@ extern "C" {
 
 namespace sepnav {
 
-// The fsw LCM adapter on a bus, stopped (unsubscribed) when it goes out of scope.
+// The fsw LCM adapter on a bus (its four input channels subscribed, its answers published), stopped
+// (unsubscribed) when it goes out of scope.
 class FswNode {
 public:
     // Throws std::runtime_error when the configuration is rejected.
-    FswNode(lcm::LCM& bus, const fsw_nav_config_t& cfg);
+    FswNode(Bus& bus, const fsw_nav_config_t& cfg);
     ~FswNode();
     FswNode(const FswNode&) = delete;
     FswNode& operator=(const FswNode&) = delete;
     const fsw_lcm_node_stats_t& stats() const { return node_->stats; }
 
 private:
+    static int publish(void* user, const char* channel, const void* data, unsigned int size);
+    void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+    Bus& bus_;
     std::unique_ptr<fsw_lcm_node_t> node_;
+    std::vector<ScopedSubscription> subs_;
 };
 
 struct InProcessOptions {
@@ -55,7 +60,7 @@ public:
     InProcessLoop(const InProcessLoop&) = delete;
     InProcessLoop& operator=(const InProcessLoop&) = delete;
 
-    lcm::LCM& lcm() { return *lc_; }
+    Bus& shared_bus() { return *lc_; }
     LoopBus bus();
     const fsw_lcm_node_stats_t& fsw_stats() const { return fsw_->stats(); }
     const AssessorNode& assessor() const { return *assessor_; }
@@ -66,8 +71,8 @@ private:
     void relay_from_fsw(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
 
     FaultInjector* faults_ = nullptr;
-    std::unique_ptr<lcm::LCM> lc_;       // the shared bus: simulator, assessor, log
-    std::unique_ptr<lcm::LCM> flight_;   // the fsw's own bus, when its outputs are faulted
+    std::unique_ptr<Bus> lc_;       // the shared bus: simulator, assessor, log
+    std::unique_ptr<Bus> flight_;   // the fsw's own bus, when its outputs are faulted
     std::unique_ptr<LogTap> log_;
     std::unique_ptr<FswNode> fsw_;
     std::unique_ptr<AssessorNode> assessor_;

@@ -62,7 +62,7 @@ struct LockstepEngine::TrialState {
 LockstepEngine::LockstepEngine(const LoopBus& bus, const LockstepOptions& opt, FaultInjector* faults)
     : bus_(bus), opt_(opt), faults_(faults)
 {
-    if (!bus_.lcm) throw std::invalid_argument("lockstep: no LCM bus");
+    if (!bus_.bus) throw std::invalid_argument("lockstep: no bus");
 }
 
 template <class Pred>
@@ -72,22 +72,22 @@ bool LockstepEngine::pump_until(Pred pred, double timeout_s)
     while (!pred()) {
         if (bus_.in_process) {
             // One message at a time from each bus, until the condition holds or every bus is empty.
-            int handled = bus_.lcm->handleTimeout(0) > 0;
-            for (lcm::LCM* p : bus_.peers) handled += p->handleTimeout(0) > 0;
+            int handled = bus_.bus->handleTimeout(0) > 0;
+            for (Bus* p : bus_.peers) handled += p->handleTimeout(0) > 0;
             if (pred()) return true;
             if (handled == 0 || Clock::now() >= deadline) return false;
             continue;
         }
         const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
         if (left <= 0) return pred();
-        if (bus_.lcm->handleTimeout(static_cast<int>(std::min<long long>(left, 100))) < 0) return pred();
+        if (bus_.bus->handleTimeout(static_cast<int>(std::min<long long>(left, 100))) < 0) return pred();
     }
     return true;
 }
 
 void LockstepEngine::publish(const BusMessage& m)
 {
-    lcm::LCM* lc = bus_.lcm;
+    Bus* lc = bus_.bus;
     if (!faults_) {
         lc->publish(m.channel, m.bytes.data(), static_cast<unsigned>(m.bytes.size()));
         return;
@@ -184,13 +184,9 @@ LockstepRun LockstepEngine::run(EpochSource& source, LockstepObserver* observer)
     } current{ts_};
     ts_ = &st;
 
-    lcm::LCM& lc = *bus_.lcm;
+    Bus& lc = *bus_.bus;
     std::vector<ScopedSubscription> subs;
-    auto listen = [&](const char* channel) {
-        lcm::Subscription* s = lc.subscribe(channel, &LockstepEngine::on_message, this);
-        s->setQueueCapacity(1000);
-        subs.emplace_back(lc, s);
-    };
+    auto listen = [&](const char* channel) { subs.emplace_back(lc, lc.subscribe(channel, &LockstepEngine::on_message, this)); };
     if (opt_.answer == AnswerSignal::Ack) listen(SEPNAV_CH_ACK);
     if (st.capture_solution) listen(SEPNAV_CH_NAV_SOLUTION);
     if (opt_.await_result) listen(SEPNAV_CH_TRIAL_RESULT);
@@ -229,7 +225,7 @@ LockstepRun LockstepEngine::run(EpochSource& source, LockstepObserver* observer)
             const auto due = wall0 + std::chrono::duration<double>(ep.t_s + 1.0 / opt_.rate_hz);
             while (Clock::now() < due) {
                 lc.handleTimeout(10);
-                for (lcm::LCM* p : bus_.peers) p->handleTimeout(0);
+                for (Bus* p : bus_.peers) p->handleTimeout(0);
             }
             if (faults_) faults_->end_of_wait();
             if (observer) {

@@ -29,9 +29,8 @@
 #include <string>
 #include <vector>
 
-#include <lcm/lcm-cpp.hpp>
-
 #include "lcmtypes/sepnav/trial_result_t.hpp"
+#include "sil/bus.hpp"
 #include "sil/epoch_source.hpp"
 #include "sil/fault_injection.hpp"
 
@@ -42,29 +41,29 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// An LCM subscription that unsubscribes when it goes out of scope (also when an exception unwinds).
+// A bus subscription that unsubscribes when it goes out of scope (also when an exception unwinds).
 class ScopedSubscription {
 public:
     ScopedSubscription() = default;
-    ScopedSubscription(lcm::LCM& lc, lcm::Subscription* s) : lc_(&lc), s_(s) {}
+    ScopedSubscription(Bus& bus, Bus::Subscription* s) : lc_(&bus), s_(s) {}
     ~ScopedSubscription() { reset(); }
     ScopedSubscription(ScopedSubscription&& o) noexcept : lc_(o.lc_), s_(o.s_) { o.s_ = nullptr; }
     ScopedSubscription& operator=(ScopedSubscription&& o) noexcept;
     ScopedSubscription(const ScopedSubscription&) = delete;
     ScopedSubscription& operator=(const ScopedSubscription&) = delete;
-    lcm::Subscription* get() const { return s_; }
+    Bus::Subscription* get() const { return s_; }
     void reset();
 
 private:
-    lcm::LCM* lc_ = nullptr;
-    lcm::Subscription* s_ = nullptr;
+    Bus* lc_ = nullptr;
+    Bus::Subscription* s_ = nullptr;
 };
 
 // Where the engine runs: the bus it publishes and listens on, and the in-process peers' own buses to pump.
 struct LoopBus {
-    lcm::LCM* lcm = nullptr;
-    std::vector<lcm::LCM*> peers;  // e.g. the fsw's private memq bus when its outputs are faulted
-    bool in_process = false;       // every peer runs on this thread (memq)
+    Bus* bus = nullptr;
+    std::vector<Bus*> peers;  // e.g. the fsw's private bus when its outputs are faulted
+    bool in_process = false;  // every peer runs on this thread (a local bus)
 };
 
 enum class AnswerSignal { Ack, Solution };

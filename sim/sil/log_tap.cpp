@@ -4,12 +4,11 @@
 
 namespace sepnav {
 
-LogTap::LogTap(lcm::LCM& bus, const std::string& path) : bus_(bus)
+LogTap::LogTap(Bus& bus, const std::string& path) : bus_(bus)
 {
     file_ = std::make_unique<lcm::LCM>("file://" + path + "?mode=w");
     if (!file_->good()) throw std::runtime_error("cannot open LCM log '" + path + "' for writing");
-    sub_ = bus_.subscribe(".*", &LogTap::on_any, this);
-    sub_->setQueueCapacity(100000);
+    sub_ = bus_.subscribe(".*", &LogTap::on_any, this, 100000);
 }
 
 LogTap::~LogTap()

@@ -1,4 +1,4 @@
-// Writes every message seen on an LCM instance into an LCM log file (file://, the format lcm-logger writes and
+// Writes every message seen on a bus into an LCM log file (file://, the format lcm-logger writes and
 // lcm-logplayer replays). Used by the simulator in both SIL modes: it runs in lockstep, so every message of an
 // epoch has arrived before the next epoch is published and none can be lost to a log writer falling behind.
 #pragma once
@@ -8,12 +8,14 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "sil/bus.hpp"
+
 namespace sepnav {
 
 class LogTap {
 public:
     // Throws std::runtime_error when the file cannot be opened for writing.
-    LogTap(lcm::LCM& bus, const std::string& path);
+    LogTap(Bus& bus, const std::string& path);
     ~LogTap();
     LogTap(const LogTap&) = delete;
     LogTap& operator=(const LogTap&) = delete;
@@ -21,9 +23,9 @@ public:
 
 private:
     void on_any(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
-    lcm::LCM& bus_;
+    Bus& bus_;
     std::unique_ptr<lcm::LCM> file_;
-    lcm::Subscription* sub_ = nullptr;
+    Bus::Subscription* sub_ = nullptr;
     long messages_ = 0;
 };
 

@@ -200,7 +200,7 @@ private:
 // Acknowledges every measurement except skip; before epoch bogus_at's answer it sends an acknowledgement of a far
 // future epoch (what a corrupted or hostile answer looks like).
 struct Peer {
-    lcm::LCM& lc;
+    Bus& lc;
     int64_t skip = -1, bogus_at = -1;
     void on(const lcm::ReceiveBuffer* rbuf, const std::string&)
     {
@@ -218,11 +218,11 @@ struct Peer {
     }
 };
 
-static void test_answers_matched_exactly(void**)
+// The same on both kinds of bus: the in-process loop's local bus and an LCM instance (memq://) under Bus::over.
+static void answers_matched_exactly_on(Bus& lc)
 {
-    lcm::LCM lc("memq://");
     Peer peer{lc, 5, 2};
-    lcm::Subscription* s = lc.subscribe(SEPNAV_CH_GNSS_MEAS, &Peer::on, &peer);
+    Bus::Subscription* s = lc.subscribe(SEPNAV_CH_GNSS_MEAS, &Peer::on, &peer);
     LoopBus bus{&lc, {}, true};
     LockstepOptions lo;
     lo.await_result = false;
@@ -240,12 +240,22 @@ static void test_answers_matched_exactly(void**)
     assert_true(a.invalid_reason().find("1 epochs missed (first 5)") != std::string::npos);
 }
 
+static void test_answers_matched_exactly(void**)
+{
+    const std::unique_ptr<Bus> local = Bus::local();
+    answers_matched_exactly_on(*local);
+    lcm::LCM memq("memq://");
+    const std::unique_ptr<Bus> over = Bus::over(memq);
+    answers_matched_exactly_on(*over);
+}
+
 static void test_peer_lost_across_processes(void**)
 {
     // A bus where nobody answers, treated as across processes: after max_consecutive_missed timeouts, PeerLost
     // naming the epochs; the subscriptions are gone afterwards (a second run on the same bus works).
-    lcm::LCM lc("memq://");
-    LoopBus bus{&lc, {}, false};
+    lcm::LCM memq("memq://");
+    const std::unique_ptr<Bus> lc = Bus::over(memq);
+    LoopBus bus{lc.get(), {}, false};
     LockstepOptions lo;
     lo.timeout_s = 0.02;
     lo.max_consecutive_missed = 3;
@@ -339,7 +349,7 @@ static void test_negative_array_count_is_one_undecodable_message(void**)
     }
     assert_true(threw);  // what the guard is for
     InProcessLoop loop(InProcessOptions{nullptr, "", true, nullptr, true});
-    loop.lcm().publish(SEPNAV_CH_NAV_SOLUTION, b.data(), static_cast<unsigned>(b.size()));
+    loop.shared_bus().publish(SEPNAV_CH_NAV_SOLUTION, b.data(), static_cast<unsigned>(b.size()));
     TrialWorld world(default_physics(), short_sil(10.0), 3, 0);
     TrialRunOptions ro;
     ro.seed = 3;
