@@ -270,6 +270,7 @@ void ConeEstimator::fill_cone_cosines(const TrialDraw& draw, ConeAxis axis, std:
         const double height = approx_ellipsoidal_height_m(rx_e.r_m);
         const Eigen::Vector3d p_mapped = rx_e.r_m.cwiseProduct(inv_axes);
         const bool above_margin = p_mapped.squaredNorm() > 1.0;
+        const OccultationGate gate(rx_e.r_m, height, m);
         const int js = std::min(static_cast<int>(t / hs), snodes - 2);
         const double us = (t - js * hs) / hs, us2 = us * us, us3 = us2 * us;
         const double g00 = 2 * us3 - 3 * us2 + 1, g10 = (us3 - 2 * us2 + us) * hs, g01 = -2 * us3 + 3 * us2,
@@ -286,7 +287,7 @@ void ConeEstimator::fill_cone_cosines(const TrialDraw& draw, ConeAxis axis, std:
                 // mapped (unit-sphere) coordinates cannot meet it: exact shortcut; otherwise sim/gnss decides.
                 // Without [gnss] earth_blockage every line of sight counts as clear (the paper's cone alone).
                 const bool clear = !blockage || (above_margin && p_mapped.dot(los.cwiseProduct(inv_axes)) >= 0.0) ||
-                                   earth_occultation(rx_e.r_m, height, r_sv, m).clear;
+                                   gate.clear(r_sv);
                 if (clear) out = static_cast<float>(std::min(1.0, c));
             }
             cosines[static_cast<std::size_t>(s) * epochs + e] = out;

@@ -32,24 +32,35 @@ OccultationResult earth_occultation(const Eigen::Vector3d& r_rx, const Eigen::Ve
     return out;
 }
 
-OccultationResult earth_occultation(const Eigen::Vector3d& r_rx, double h_rx, const Eigen::Vector3d& r_sv,
-                                    double margin_m)
+OccultationGate::OccultationGate(const Eigen::Vector3d& r_rx, double h_rx, double margin_m) : r_rx_(r_rx)
 {
     using namespace constants;
     if (!(margin_m >= 0.0 && margin_m < 1e6))
         throw GnssInputError("grazing_margin_m " + std::to_string(margin_m) + " outside [0, 1e6)");
-    if (!r_rx.allFinite() || !r_sv.allFinite() || !std::isfinite(h_rx))
+    if (!r_rx.allFinite() || !std::isfinite(h_rx))
         throw GnssInputError("occultation: receiver or satellite position is not finite");
     const double b = kWgs84A * (1.0 - kWgs84F);
     const double m = std::clamp(std::min(margin_m, h_rx), 0.0, margin_m);
+    scale_ = Eigen::Vector3d(1.0 / (kWgs84A + m), 1.0 / (kWgs84A + m), 1.0 / (b + m));
+    q0_ = r_rx.cwiseProduct(scale_);
+}
 
-    const Eigen::Vector3d d = r_sv - r_rx;
-    const Eigen::Vector3d scale(1.0 / (kWgs84A + m), 1.0 / (kWgs84A + m), 1.0 / (b + m));
-    const Eigen::Vector3d q0 = r_rx.cwiseProduct(scale), dq = d.cwiseProduct(scale);
-    const double s_star = std::clamp(-q0.dot(dq) / dq.squaredNorm(), 0.0, 1.0);
+bool OccultationGate::clear(const Eigen::Vector3d& r_sv) const
+{
+    if (!r_sv.allFinite()) throw GnssInputError("occultation: receiver or satellite position is not finite");
+    // The segment in coordinates where the inflated ellipsoid is the unit sphere: clear when its point nearest
+    // the centre is outside. Points on the surface (the receiver at exactly the margin height) count as clear.
+    const Eigen::Vector3d dq = (r_sv - r_rx_).cwiseProduct(scale_);
+    const double s_star = std::clamp(-q0_.dot(dq) / dq.squaredNorm(), 0.0, 1.0);
+    return (q0_ + s_star * dq).norm() >= 1.0 - 1e-12;
+}
+
+OccultationResult earth_occultation(const Eigen::Vector3d& r_rx, double h_rx, const Eigen::Vector3d& r_sv,
+                                    double margin_m)
+{
     OccultationResult out;
-    // Points on the surface (the receiver at exactly the margin height) count as clear.
-    out.clear = (q0 + s_star * dq).norm() >= 1.0 - 1e-12;
+    out.clear = OccultationGate(r_rx, h_rx, margin_m).clear(r_sv);
+    const Eigen::Vector3d d = r_sv - r_rx;
     const double s_metric = std::clamp(-r_rx.dot(d) / d.squaredNorm(), 0.0, 1.0);
     out.grazing_height_m = radial_height(r_rx + s_metric * d);
     return out;

@@ -24,4 +24,18 @@ OccultationResult earth_occultation(const Eigen::Vector3d& r_rx, const Eigen::Ve
 OccultationResult earth_occultation(const Eigen::Vector3d& r_rx, double receiver_height_m,
                                     const Eigen::Vector3d& r_sv, double margin_m);
 
+// earth_occultation's clear test with the receiver's side (the inflated ellipsoid's scale, the receiver's mapped
+// position) computed once for many satellites of one epoch; clear(r_sv) is earth_occultation(r_rx, h, r_sv,
+// margin).clear, bit for bit (the same arithmetic), without the grazing height. The cone estimator's inner loop.
+class OccultationGate {
+public:
+    // Throws GnssInputError on a margin outside [0, 1e6) or a non-finite receiver position or height.
+    OccultationGate(const Eigen::Vector3d& r_rx, double receiver_height_m, double margin_m);
+    // Throws GnssInputError on a non-finite satellite position.
+    bool clear(const Eigen::Vector3d& r_sv) const;
+
+private:
+    Eigen::Vector3d r_rx_, scale_, q0_;
+};
+
 }  // namespace sepnav

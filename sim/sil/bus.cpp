@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <regex>
+#include <stdexcept>
 #include <thread>
 #include <utility>
 
@@ -10,26 +10,20 @@ namespace sepnav {
 
 namespace {
 
-// A subscription's channel: LCM's anchored regular expression, with the two forms the SIL uses (a plain name, ".*")
-// matched without the regex engine.
+// A subscription's channel: a plain name, or ".*" for every channel (the two forms of LCM's anchored regular
+// expressions the SIL uses; anything else is refused rather than matched differently from LCM).
 class ChannelPattern {
 public:
-    explicit ChannelPattern(const std::string& p)
-        : text_(p), any_(p == ".*"), plain_(p.find_first_of(".*+?[](){}|^$\\") == std::string::npos)
+    explicit ChannelPattern(const std::string& p) : text_(p), any_(p == ".*")
     {
-        if (!any_ && !plain_) re_ = std::regex(p, std::regex::extended);
+        if (!any_ && (p.empty() || p.find_first_of(".*+?[](){}|^$\\") != std::string::npos))
+            throw std::invalid_argument("bus: channel pattern '" + p + "': a channel name or .* only");
     }
-    bool matches(const std::string& channel) const
-    {
-        if (any_) return true;
-        if (plain_) return channel == text_;
-        return std::regex_match(channel, re_);
-    }
+    bool matches(const std::string& channel) const { return any_ || channel == text_; }
 
 private:
     std::string text_;
-    bool any_, plain_;
-    std::regex re_;
+    bool any_;
 };
 
 }  // namespace

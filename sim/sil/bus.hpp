@@ -9,8 +9,8 @@
 //                  order. No system call: LCM's memq:// provider costs a write, a select and a read per message
 //                  (21 % of a campaign's samples before this bus).
 //   Bus::over(lc)  an lcm::LCM (udpm:// across processes, memq://): publish and subscribe are LCM's own.
-// Channels are LCM's: a subscription's channel is an anchored regular expression (".*" for every channel; a name
-// without metacharacters matches itself only).
+// A subscription's channel is a channel name or ".*" (every channel): the two forms of LCM's anchored regular
+// expressions the SIL uses; other patterns are refused (std::invalid_argument).
 #pragma once
 
 #include <cstdint>

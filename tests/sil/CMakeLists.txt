@@ -37,6 +37,11 @@ sepnav_add_cmocka_test(NAME test_fsw_node_config SOURCES test_fsw_node_config.c 
 target_compile_definitions(test_fsw_node_config PRIVATE _POSIX_C_SOURCE=200809L)
 sepnav_fsw_warnings(test_fsw_node_config)
 
+# The in-process bus against LCM's memq (issue 15.2): the same deliveries in the same order, patterns refused.
+sepnav_add_cmocka_test(NAME test_sil_bus SOURCES test_bus.cpp LIBS sepnav_sim_sil LABELS sil TIMEOUT 60)
+target_include_directories(test_sil_bus PRIVATE ${CMAKE_SOURCE_DIR}/tests/sim)
+sepnav_cxx_warnings(test_sil_bus)
+
 # The lockstep engine and fault injection (issue 13.1, 17): exact answer matching, every epoch accounted, no hang.
 sepnav_add_cmocka_test(NAME test_sil_lockstep_and_faults SOURCES test_lockstep_and_faults.cpp LIBS sepnav_sim_sil
   LABELS sil TIMEOUT 300)

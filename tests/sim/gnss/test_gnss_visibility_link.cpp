@@ -60,6 +60,46 @@ void test_occultation_clears_the_inflated_ellipsoid_exactly_at_the_tangent(void*
     expect_input_error([&] { earth_occultation(rx, rx * 4, -1.0); }, {"grazing_margin_m"});
 }
 
+// The cone estimator's per-epoch gate gives earth_occultation's verdict, on random receivers (below and above the
+// margin) and satellites, including near-tangent rays; and refuses what it refuses.
+void test_occultation_gate_equals_earth_occultation(void**)
+{
+    std::uint64_t x = 88172645463325252ull;
+    auto uniform = [&x]() {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        return static_cast<double>(x >> 11) / 9007199254740992.0;
+    };
+    auto unit = [&]() {
+        const double z = 2.0 * uniform() - 1.0, phi = 2.0 * kPi * uniform();
+        return Eigen::Vector3d(std::sqrt(1 - z * z) * std::cos(phi), std::sqrt(1 - z * z) * std::sin(phi), z);
+    };
+    int blocked = 0, near_tangent = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const double h = i % 10 == 0 ? 30e3 * uniform() : 150e3 + 900e3 * uniform();
+        const Eigen::Vector3d rx = unit() * (kWgs84A + h);
+        const double margin = i % 3 == 0 ? 0.0 : 50e3;
+        Eigen::Vector3d sv = unit() * 26560e3;
+        if (i % 4 == 0) {  // a ray along the local tangent plane, tilted a little: grazing the inflated ellipsoid
+            const Eigen::Vector3d up = rx.normalized();
+            const Eigen::Vector3d t = (unit() - unit().dot(up) * up).normalized();
+            sv = rx + 30000e3 * (t - (0.25 + 0.02 * uniform()) * up).normalized();
+            ++near_tangent;
+        }
+        const OccultationGate gate(rx, h, margin);
+        const bool want = earth_occultation(rx, h, sv, margin).clear;
+        blocked += !want;
+        assert_int_equal(gate.clear(sv), want);
+    }
+    assert_true(blocked > 2000 && blocked < 18000);
+    assert_true(near_tangent == 5000);
+    expect_input_error([] { OccultationGate(Eigen::Vector3d(kWgs84A + 1e5, 0, 0), 1e5, -1.0); }, {"grazing_margin_m"});
+    expect_input_error([] { OccultationGate(Eigen::Vector3d(NAN, 0, 0), 1e5, 50e3); }, {"not finite"});
+    const OccultationGate ok(Eigen::Vector3d(kWgs84A + 1e5, 0, 0), 1e5, 50e3);
+    expect_input_error([&ok] { (void)ok.clear(Eigen::Vector3d(INFINITY, 0, 0)); }, {"not finite"});
+}
+
 void test_hemisphere_pattern_receives_iff_off_boresight_below_90_deg(void**)
 {
     const AntennaPattern p = hemisphere_pattern(1.5);
@@ -181,6 +221,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_occultation_clears_the_inflated_ellipsoid_exactly_at_the_tangent),
+        cmocka_unit_test(test_occultation_gate_equals_earth_occultation),
         cmocka_unit_test(test_hemisphere_pattern_receives_iff_off_boresight_below_90_deg),
         cmocka_unit_test(test_patch_table_interpolates_and_cuts_beyond_last_angle),
         cmocka_unit_test(test_cn0_follows_minimum_power_range_gain_and_noise),
