@@ -1,5 +1,5 @@
 /* hil_stub: the receiver's serial side of the HIL loop (docs/hil.md).
- *   hil_stub [--lcm URL] [--device /dev/ttyX] [--baud 115200] [--leap-s 0] [--max-meas N] [--pty-path-file FILE]
+ *   hil_stub [--lcm URL] [--device /dev/ttyX] [--baud 115200] [--leap-s 18] [--max-meas N] [--pty-path-file FILE]
  *            [--tap-out FILE] [--tap-in FILE] [--counters FILE] [--pil-log FILE]
  *            [--pil-json FILE] [--verbose]
  * The main loop: options, the serial side (a pseudo-terminal it creates, its path printed on stdout, or a serial
@@ -72,6 +72,7 @@ static int parse_options(int argc, char **argv, options_t *o, hil_pil_t *pil)
     memset(o, 0, sizeof *o);
     o->baud = 115200;
     o->max_meas = (long)FSW_APP_MAX_MEAS;
+    o->leap_s = FSW_APP_DEFAULT_LEAP_S;
     for (i = 1; i < argc; ++i) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         const char **text = strcmp(a, "--lcm") == 0               ? &o->url

@@ -6,6 +6,7 @@
 
 #include "fsw_lcm_convert.h"
 #include "fsw_lcm_wire.h"
+#include "fsw_target/fsw_app.h"
 #include "fsw_target/fsw_nmea_fix.h"
 #include "lcmtypes/sepnav_channels.h"
 #include "lcmtypes/sepnav_trial_t.h"
@@ -286,7 +287,7 @@ static int node_init(fsw_lcm_node_t *node, const fsw_nav_config_t *cfg)
     node->next_trial = -1;
     node->last_epoch = -1;
     node->answered_epoch = -1;
-    node->leap_s = 18; /* GPS - UTC since 2017-01-01 (IERS Bulletin C) */
+    node->leap_s = FSW_APP_DEFAULT_LEAP_S; /* GPS - UTC for the NMEA times, as the target's */
     return 0;
 }
 

@@ -160,7 +160,7 @@ static void lsq_prior_from(const fsw_nav_state_t *st, int full, double bias_m, f
 }
 
 /* Tracking and continuity of one epoch: validates the observations, advances the channels, evaluates the groups
- * into out, and returns the fix group (channel indices in idx, strongest first) with each channel's observation
+ * into out, and returns the fix group (all its channels' indices in idx, strongest first) with each channel's observation
  * index in ch_obs (-1: none, or no valid ephemeris). Not inlined: its locals then share stack with the fix's. */
 FSW_NOINLINE static int nav_track(fsw_nav_state_t *st, const fsw_epoch_t *meas, int n_obs, fsw_gps_time_t now,
                                   double dt, int8_t ch_obs[FSW_MAX_CHANNELS], int8_t idx[FSW_MAX_CHANNELS],
@@ -185,7 +185,7 @@ FSW_NOINLINE static int nav_track(fsw_nav_state_t *st, const fsw_epoch_t *meas, 
         out->group_size[m] = fz.group_size[m];
     }
     const int n_sel = fsw_continuity_select(st->ch, usable, st->cfg.mode_threshold_s[st->cfg.fix_mode], now,
-                                            FSW_MAX_FIX_SATS, sel);
+                                            FSW_MAX_CHANNELS, sel);
     for (int j = 0; j < n_sel; ++j) {
         idx[j] = (int8_t)sel[j];
     }
@@ -194,36 +194,67 @@ FSW_NOINLINE static int nav_track(fsw_nav_state_t *st, const fsw_epoch_t *meas, 
 
 /* One accepted epoch: tracking and continuity (nav_track, whose locals are dead by the time the least-squares
  * workspace below is live), then the fix from the selected group. */
-/* Ground receivers: leaves out of the fix group the satellites below the elevation mask seen from the last fix,
- * while that fix is recent and below the ground gate (lsq.tropo_max_height_m). Returns the new count. */
-FSW_NOINLINE static int apply_elevation_mask(const fsw_nav_state_t *st, fsw_gps_time_t now, fsw_lsq_sat_t *sats, int n)
+/* Ground receivers: the elevation mask seen from the last fix, while that fix is recent and below the ground gate
+ * (lsq.tropo_max_height_m). */
+typedef struct {
+    int active;
+    fsw_local_frame_t frame;
+    double sin_mask;
+} elevation_mask_t;
+
+FSW_NOINLINE static void elevation_mask_from(const fsw_nav_state_t *st, fsw_gps_time_t now, elevation_mask_t *m)
 {
+    m->active = 0;
     if (!(st->cfg.elev_mask_rad > 0.0) || !st->has_fix ||
         !(fsw_fabs(fsw_time_diff(now, st->fix_time.week, st->fix_time.tow_s)) < WARM_START_MAX_AGE_S)) {
-        return n;
+        return;
     }
-    fsw_local_frame_t f;
-    fsw_local_frame(st->fix_pos_m, &f);
-    if (!(f.h < st->cfg.lsq.tropo_max_height_m)) {
-        return n;
+    fsw_local_frame(st->fix_pos_m, &m->frame);
+    if (!(m->frame.h < st->cfg.lsq.tropo_max_height_m)) {
+        return;
     }
     /* el >= mask as sin el >= sin mask (both in [-90, 90] deg, where sine increases): one sine per epoch instead of
      * an atan2 per satellite. */
-    const double sin_mask = fsw_sin(st->cfg.elev_mask_rad);
-    int kept = 0;
-    for (int i = 0; i < n; ++i) {
-        const double los[3] = {sats[i].pos_m[0] - st->fix_pos_m[0], sats[i].pos_m[1] - st->fix_pos_m[1],
-                               sats[i].pos_m[2] - st->fix_pos_m[2]};
-        fsw_look_t lk;
-        fsw_look_of(&f, los, &lk);
-        if (lk.sin_el >= sin_mask) {
-            if (kept != i) {
-                sats[kept] = sats[i];
-            }
-            ++kept;
+    m->sin_mask = fsw_sin(st->cfg.elev_mask_rad);
+    m->active = 1;
+}
+
+static int above_mask(const elevation_mask_t *m, const fsw_nav_state_t *st, const fsw_lsq_sat_t *sat)
+{
+    const double los[3] = {sat->pos_m[0] - st->fix_pos_m[0], sat->pos_m[1] - st->fix_pos_m[1],
+                           sat->pos_m[2] - st->fix_pos_m[2]};
+    fsw_look_t lk;
+    fsw_look_of(&m->frame, los, &lk);
+    return lk.sin_el >= m->sin_mask;
+}
+
+/* The fix group's satellite states, strongest first, built in out->sats: in orbit the group's FSW_MAX_FIX_SATS
+ * strongest; on the ground, under the elevation mask, a masked satellite's place goes to the next strongest (a
+ * GPS + GLONASS station tracks about 20, and its 12 strongest are not all above the mask). Returns how many;
+ * n_eph: with a usable ephemeris, n_cons: candidates considered. Not inlined, so the mask's frame is dead before
+ * the least squares' stack is live. */
+FSW_NOINLINE static int build_fix_sats(const fsw_nav_state_t *st, const fsw_epoch_t *meas, const int8_t *ch_obs,
+                                       const int8_t *idx, int n_sel, fsw_gps_time_t now, fsw_nav_output_t *out,
+                                       int *n_eph, int *n_cons)
+{
+    elevation_mask_t mask;
+    elevation_mask_from(st, now, &mask);
+    const int n_cand = (mask.active || n_sel < FSW_MAX_FIX_SATS) ? n_sel : FSW_MAX_FIX_SATS;
+    int n = 0, j = 0;
+    *n_eph = 0;
+    for (; j < n_cand && n < FSW_MAX_FIX_SATS; ++j) {
+        const int c = idx[j];
+        if (make_lsq_sat(st, &st->ch[c], &meas->obs[ch_obs[c]], now, &out->sats[n]) != FSW_OK) {
+            out->rejected[FSW_REJ_SAT_EPH_STALE] += 1u;
+            continue;
+        }
+        *n_eph += 1;
+        if (!mask.active || above_mask(&mask, st, &out->sats[n])) {
+            ++n;
         }
     }
-    return kept;
+    *n_cons = j;
+    return n;
 }
 
 /* A fix refused by its validation still says what it was refused for: the geometry (FSW_E_GDOP) and the residual
@@ -249,22 +280,13 @@ FSW_NOINLINE static void nav_fix(fsw_nav_state_t *st, const fsw_epoch_t *meas, i
     st->epochs += 1u;
     report_channels(st, now, out);
 
-    /* 1. satellite states of the fix group, built in the caller's output buffer */
+    /* 1. satellite states of the fix group */
     fsw_lsq_sat_t *sats = out->sats;
-    int n = 0;
-    for (int j = 0; j < n_sel; ++j) {
-        const int c = idx[j];
-        if (make_lsq_sat(st, &st->ch[c], &meas->obs[ch_obs[c]], now, &sats[n]) == FSW_OK) {
-            ++n;
-        } else {
-            out->rejected[FSW_REJ_SAT_EPH_STALE] += 1u;
-        }
-    }
-    const int n_eph = n;
-    n = apply_elevation_mask(st, now, sats, n);
+    int n_eph = 0, n_cons = 0;
+    const int n = build_fix_sats(st, meas, ch_obs, idx, n_sel, now, out, &n_eph, &n_cons);
     out->num_sats = (int16_t)n;
     if (n < 3) {
-        out->status = (n_sel > n_eph) ? FSW_E_NO_EPHEMERIS : (n_eph > n ? FSW_E_TOO_FEW_SATS : FSW_E_NOT_FEASIBLE);
+        out->status = (n_cons > n_eph) ? FSW_E_NO_EPHEMERIS : (n_eph > n ? FSW_E_TOO_FEW_SATS : FSW_E_NOT_FEASIBLE);
         return;
     }
     /* 4. least squares: full with 4+, limited with 3 (clock held from the last full fix, or the prior) */

@@ -134,11 +134,15 @@ std::vector<GlonassEphemeris> make_glonass_ephemerides(const SatelliteRecord& sa
     if (!(span >= 0.0 && span <= 30.0 * 86400.0))
         throw GnssInputError("glonass ephemeris span " + std::to_string(span) + " s outside [0, 30 days]");
 
-    // First tb: the grid point whose interval contains t_start.
+    // First tb: the grid point whose interval contains t_start. The grid lies on UTC (a real tb is a 15-minute
+    // index of UTC(SU) + 3 h): in GPS time it is shifted by GPS-UTC, 18 s since 2017. A grid on GPS time instead
+    // puts tb off the 15-minute UTC grid, which UBX MGA-GLO-EPH cannot carry and RINEX readers such as RTKLIB
+    // round to the grid (18 s of orbit, 60 km, off).
     const double half = 0.5 * opt.tb_interval_s;
     const GpsTime week_start{t_start.week, 0.0};
-    const double k0 = std::floor((t_start.tow_s - opt.tb_phase_s + half) / opt.tb_interval_s);
-    GpsTime tb = gps_add_s(week_start, opt.tb_phase_s + k0 * opt.tb_interval_s);
+    const double phase = opt.tb_phase_s + (opt.tb_on_utc ? static_cast<double>(gps_minus_utc_at(t_start)) : 0.0);
+    const double k0 = std::floor((t_start.tow_s - phase + half) / opt.tb_interval_s);
+    GpsTime tb = gps_add_s(week_start, phase + k0 * opt.tb_interval_s);
 
     const StateEcef s0 = kepler_state_ecef(sat.orbit, tb);
     Eigen::Vector3d r = s0.r_m, v = s0.v_m_s;

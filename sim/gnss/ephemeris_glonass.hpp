@@ -63,7 +63,9 @@ private:
 
 struct GlonassEphemerisOptions {
     double tb_interval_s = 1800.0;   // tb every 30 min, each ephemeris used for +-15 min
-    double tb_phase_s = 900.0;       // tb at 900 + 1800 k s of the GPS week (interval centres)
+    double tb_phase_s = 900.0;       // tb at 900 + 1800 k s of the day in UTC (interval centres; the GLONASS
+                                     // ICD's tb is a 15-minute index of UTC(SU) + 3 h)
+    bool tb_on_utc = true;           // the grid in UTC (GPS time + GPS-UTC at the start); false: in GPS time
     double step_s = 10.0;            // RK4 step of the truth chain
     bool luni_solar = true;          // fill acc_m_s2 from the Sun/Moon model (else zero)
     double tau_gps_s = 0.0;          // GPS - GLONASS fractional offset broadcast and applied in the truth

@@ -44,13 +44,29 @@ long days_since_1970(int y, int m, int d)
 }
 
 
-int gps_minus_utc_s(int year, int month, int day)
+namespace {
+// GPS-UTC on the UTC day d (days since 1970-01-01).
+int gps_minus_utc_on_day(long d)
 {
-    const long d = days_since_1970(year, month, day);
     int offset = 0;
     for (const LeapStep& s : kLeaps)
         if (d >= days_since_1970(s.year, s.month, s.day)) offset = s.gps_minus_utc;
     return offset;
+}
+}  // namespace
+
+int gps_minus_utc_s(int year, int month, int day) { return gps_minus_utc_on_day(days_since_1970(year, month, day)); }
+
+int gps_minus_utc_at(const GpsTime& t)
+{
+    // At the GPS date first, then at the UTC date that offset gives (they differ only in the seconds after a
+    // leap second's midnight).
+    auto day_of = [](const GpsTime& g) {
+        return static_cast<long>(g.week) * 7 + static_cast<long>(std::floor(g.tow_s / 86400.0)) +
+               days_since_1970(1980, 1, 6);
+    };
+    const int first = gps_minus_utc_on_day(day_of(t));
+    return gps_minus_utc_on_day(day_of(gps_add_s(t, -first)));
 }
 
 GpsTime gps_from_calendar(int year, int month, int day, int hour, int minute, double second)

@@ -46,6 +46,8 @@ GpsTime gps_from_utc(int year, int month, int day, int hour, int minute, double 
 GpsTime gps_from_calendar(int year, int month, int day, int hour, int minute, double second);
 // GPS-UTC in whole seconds at a UTC calendar date.
 int gps_minus_utc_s(int year, int month, int day);
+// GPS-UTC in whole seconds at a GPS time (the UTC date of that instant).
+int gps_minus_utc_at(const GpsTime& t);
 // Days from 1970-01-01 to a proleptic Gregorian calendar date.
 long days_since_1970(int year, int month, int day);
 // Julian date (days) of a GPS time expressed in the GPS scale (JD 2444244.5 at the GPS epoch).

@@ -5,6 +5,7 @@
 
 #define FSW_MAX_CHANNELS 8
 #define FSW_MAX_OBS 16
+#define FSW_MAX_FIX_SATS 5
 #define FSW_DEFAULT_HOT_S 20.0
 #define FSW_DEFAULT_MAX_TIME_JUMP_S 120.0
 

@@ -22,6 +22,12 @@ extern "C" {
 #ifndef FSW_APP_MAX_MEAS
 #define FSW_APP_MAX_MEAS (FSW_MAX_OBS < 32 ? FSW_MAX_OBS : 32)
 #endif
+/* GPS - UTC (s) the application starts with, until a RAWX brings a valid leapS: 18 since 2017-01-01 (IERS
+ * Bulletin C). It converts GLONASS tb (a 15-minute index of UTC(SU) + 3 h) to GPS time and back, and gives NAV-PVT
+ * and NMEA their UTC. */
+#ifndef FSW_APP_DEFAULT_LEAP_S
+#define FSW_APP_DEFAULT_LEAP_S 18
+#endif
 #define FSW_APP_RX_CAP (FSW_UBX_RAWX_HEADER + FSW_UBX_RAWX_BLOCK * FSW_APP_MAX_MEAS)
 /* one output message at a time: NAV-SAT 8 + 8 + 12 x FSW_MAX_CHANNELS (304), NAV-PVT 100, SEPNAV-FIX <= 72, NMEA 82 */
 #define FSW_APP_TX_CAP (FSW_UBX_OVERHEAD + FSW_UBX_NAV_SAT_HEADER + FSW_UBX_NAV_SAT_BLOCK * FSW_MAX_CHANNELS)

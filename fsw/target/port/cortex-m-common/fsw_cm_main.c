@@ -15,7 +15,7 @@ int main(void)
     fsw_cm_time_init();
     fsw_cm_board_init();
     fsw_nav_config_default(&cfg);
-    if (fsw_app_init(&g_app, &cfg, 0) != FSW_OK) {
+    if (fsw_app_init(&g_app, &cfg, FSW_APP_DEFAULT_LEAP_S) != FSW_OK) {
         for (;;) {
             __asm__ volatile("wfi"); /* the default configuration is valid: not reached */
         }

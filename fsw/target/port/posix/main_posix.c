@@ -1,5 +1,5 @@
 /* fsw_target: the target application on a POSIX serial device.
- *   fsw_target --device /dev/pts/N [--baud 115200] [--leap-s 0] [--quiet]
+ *   fsw_target --device /dev/pts/N [--baud 115200] [--leap-s 18] [--quiet]
  * Runs until SIGINT/SIGTERM or the link closes; prints its counters to stderr at exit. */
 #define _POSIX_C_SOURCE 200809L
 
@@ -31,7 +31,7 @@ static void usage(void)
 int main(int argc, char **argv)
 {
     const char *dev = NULL;
-    long baud = 115200, leap = 0;
+    long baud = 115200, leap = FSW_APP_DEFAULT_LEAP_S;
     int i, rc;
     char err[256];
     fsw_nav_config_t cfg;
