@@ -12,6 +12,8 @@ add_library(sepnav_sim_gnss STATIC
   constellation_glonass_nominal.cpp
   constellation_galileo_nominal.cpp
   constellation_beidou_nominal.cpp
+  constellation_from_ephemeris.cpp
+  almanac_galileo_xml.cpp
   almanac_gps.cpp
   almanac_yuma.cpp
   almanac_sem.cpp

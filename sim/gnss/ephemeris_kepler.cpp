@@ -17,10 +17,6 @@ double wrap_pi(double a)
     return a - constants::kPi;
 }
 
-// The BeiDou GEO broadcast frame is the inertial frame of toe turned by R_X(-5 deg)^T = R_X(+5 deg) (passive):
-// BDS-SIS-ICD-B1I 5.2.4.12 takes positions back with R_X(-5 deg).
-constexpr double kBdsGeoTiltRad = 5.0 * constants::kDegToRad;
-
 struct SystemConstants {
     double mu, omega_e, f;
 };

@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include "environment/constants.hpp"
 #include "gnss/constellation.hpp"
 #include "gnss/system_time.hpp"
 
@@ -49,6 +50,10 @@ inline constexpr int kNavGalInav = 1;
 inline constexpr int kNavGalFnav = 2;
 inline constexpr int kNavBdsD1 = 3;  // MEO / IGSO
 inline constexpr int kNavBdsD2 = 4;  // GEO
+
+// The BeiDou GEO broadcast frame is the inertial frame of toe turned by R_X(-5 deg)^T = R_X(+5 deg) (passive):
+// BDS-SIS-ICD-B1I 5.2.4.12 takes positions back with R_X(-5 deg).
+inline constexpr double kBdsGeoTiltRad = 5.0 * constants::kDegToRad;
 
 // BeiDou GEO PRNs (BDS-SIS-ICD-B1I 5.2.4.12): their ephemerides use the GEO algorithm, whatever nav_type says.
 inline bool is_beidou_geo_prn(int prn) { return (prn >= 1 && prn <= 5) || (prn >= 59 && prn <= 63); }

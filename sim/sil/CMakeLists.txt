@@ -19,7 +19,7 @@ add_library(sepnav_sim_sil STATIC
   trial_world.cpp
 )
 target_include_directories(sepnav_sim_sil PUBLIC ${CMAKE_SOURCE_DIR}/sim)
-target_link_libraries(sepnav_sim_sil PUBLIC sepnav_lcmtypes_cpp sepnav_fsw_lcm sepnav_sim_gnss sepnav_sim_io
+target_link_libraries(sepnav_sim_sil PUBLIC sepnav_lcmtypes_cpp sepnav_fsw_lcm sepnav_sim_gnss sepnav_sim_rinex sepnav_sim_io
   sepnav_sim_separation sepnav_sim_dynamics sepnav_sim_analytic sepnav_sim_environment
   nlohmann_json::nlohmann_json Eigen3::Eigen Ceres::ceres)
 sepnav_cxx_warnings(sepnav_sim_sil)

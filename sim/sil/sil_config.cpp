@@ -31,12 +31,23 @@ void register_sil_keys(io::ScenarioSchema& s)
     s.add_key("gnss", float_key("time_offset_sigma_ns", d.time_offset.a0_sigma_s * 1e9, 0.0, 1000.0,
                                 "Galileo GGTO and BeiDou BDT-GPST: 1-sigma of the per-trial draw, ns (broadcast as "
                                 "drawn)"));
-    s.add_key("gnss", string_key("gps_source", d.gps_source, {"nominal", "yuma", "sem"},
-                                 "GPS constellation: SPS PS 24-slot table or an almanac file"));
-    s.add_key("gnss", string_key("gps_file", "", {}, "almanac file for gps_source yuma/sem (relative to the scenario)"));
+    s.add_key("gnss", string_key("gps_source", d.gps_source, {"nominal", "yuma", "sem", "rinex"},
+                                 "GPS constellation: SPS PS 24-slot table, an almanac file, or a RINEX navigation "
+                                 "file's ephemerides"));
+    s.add_key("gnss", string_key("gps_file", "", {},
+                                 "almanac file for gps_source yuma/sem, navigation file for rinex (relative to the "
+                                 "scenario)"));
     s.add_key("gnss", string_key("glonass_source", d.glonass_source, {"nominal", "agl"},
                                  "GLONASS constellation: Walker 24/3/1 or an IAC .agl almanac"));
     s.add_key("gnss", string_key("glonass_file", "", {}, "almanac file for glonass_source agl"));
+    s.add_key("gnss", string_key("galileo_source", d.galileo_source, {"nominal", "xml", "rinex"},
+                                 "Galileo constellation: Walker 24/3/1 (+ galileo_spares), a GSC XML almanac, or a "
+                                 "RINEX 3 navigation file's ephemerides"));
+    s.add_key("gnss", string_key("galileo_file", "", {}, "almanac (xml) or navigation file (rinex) for galileo_source"));
+    s.add_key("gnss", string_key("beidou_source", d.beidou_source, {"nominal", "rinex"},
+                                 "BeiDou constellation: BeiDou-3 nominal, or a RINEX 3 navigation file's ephemerides "
+                                 "(beidou_orbits chooses the groups of either)"));
+    s.add_key("gnss", string_key("beidou_file", "", {}, "navigation file for beidou_source rinex"));
     s.add_key("gnss", int_key("start_week", d.start_week, 1, 9999, "GPS week of the trial start"));
     s.add_key("gnss", float_key("start_tow_s", d.start_tow_s, 0.0, 604800.0, "GPS seconds of week of the start", false, true));
     s.add_key("gnss", bool_key("epoch_offset_random", d.epoch_offset_random,
@@ -81,7 +92,7 @@ void register_sil_keys(io::ScenarioSchema& s)
         const SilConfig c = sil_config_from(sc);
         auto load = [&](const char* key, const std::string& file, auto&& make) {
             try {
-                if (!file.empty()) io::require_regular_file(file, "an almanac file");
+                if (!file.empty()) io::require_regular_file(file, "an almanac or navigation file");
                 (void)make(c);
             } catch (const std::exception& e) {
                 sc.raise_at("gnss", key, e.what());
@@ -89,6 +100,9 @@ void register_sil_keys(io::ScenarioSchema& s)
         };
         if (c.use_gps && c.gps_source != "nominal") load("gps_file", c.gps_file, make_gps_constellation);
         if (c.use_glonass && c.glonass_source != "nominal") load("glonass_file", c.glonass_file, make_glonass_constellation);
+        if (c.use_galileo && c.galileo_source != "nominal")
+            load("galileo_file", c.galileo_file, make_galileo_constellation);
+        if (c.use_beidou && c.beidou_source != "nominal") load("beidou_file", c.beidou_file, make_beidou_constellation);
     });
 }
 
@@ -232,6 +246,18 @@ SilConfig sil_config_from(const io::Scenario& sc)
     if (c.gps_source != "nominal" && c.gps_file.empty()) sc.raise_at("gnss", "gps_file", "needed for gps_source " + c.gps_source);
     if (c.glonass_source != "nominal" && c.glonass_file.empty())
         sc.raise_at("gnss", "glonass_file", "needed for glonass_source " + c.glonass_source);
+    c.galileo_source = sc.get_string("gnss", "galileo_source");
+    c.galileo_file = resolve(sc, sc.get_string("gnss", "galileo_file"));
+    c.beidou_source = sc.get_string("gnss", "beidou_source");
+    c.beidou_file = resolve(sc, sc.get_string("gnss", "beidou_file"));
+    if (c.galileo_source != "nominal" && c.galileo_file.empty())
+        sc.raise_at("gnss", "galileo_file", "needed for galileo_source " + c.galileo_source);
+    if (c.beidou_source != "nominal" && c.beidou_file.empty())
+        sc.raise_at("gnss", "beidou_file", "needed for beidou_source " + c.beidou_source);
+    if (c.galileo_source != "nominal" && !c.galileo_spares.empty())
+        sc.raise_at("gnss", "galileo_spares",
+                    "spares are slots of the nominal constellation; galileo_source " + c.galileo_source +
+                        " takes its satellites from the file");
     c.start_week = static_cast<int>(sc.get_int("gnss", "start_week"));
     c.start_tow_s = sc.get_float("gnss", "start_tow_s");
     c.epoch_offset_random = sc.get_bool("gnss", "epoch_offset_random");

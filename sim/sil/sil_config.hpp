@@ -23,10 +23,14 @@ struct SilConfig {
     SystemTimeOffsetDraw time_offset;        // Galileo / BeiDou offsets from GPS time, drawn per trial
     std::string galileo_spares;              // "plane:u_deg,..." (plane 1..3 or A..C): spares after the 24 slots
     std::string beidou_orbits = "meo+igso+geo";  // the BeiDou-3 groups flown
-    std::string gps_source = "nominal";      // nominal | yuma | sem
-    std::string gps_file;                    // almanac for yuma/sem
+    std::string gps_source = "nominal";      // nominal | yuma | sem | rinex
+    std::string gps_file;                    // almanac for yuma/sem, navigation file for rinex
     std::string glonass_source = "nominal";  // nominal | agl
     std::string glonass_file;
+    std::string galileo_source = "nominal";  // nominal | xml (GSC almanac) | rinex
+    std::string galileo_file;
+    std::string beidou_source = "nominal";   // nominal | rinex
+    std::string beidou_file;
     int start_week = 2400;                   // GPS week of the trial start (before the per-trial offset)
     double start_tow_s = 0.0;
     bool epoch_offset_random = true;         // trial start shifted uniformly in [0, epoch_offset_span_s)

@@ -1,17 +1,24 @@
 #include "sil/trial_world.hpp"
 
 #include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include "environment/constants.hpp"
+#include "gnss/almanac_galileo_xml.hpp"
 #include "gnss/almanac_glonass_agl.hpp"
 #include "gnss/almanac_sem.hpp"
 #include "gnss/almanac_yuma.hpp"
 #include "gnss/constellation_beidou_nominal.hpp"
+#include "gnss/constellation_from_ephemeris.hpp"
 #include "gnss/constellation_galileo_nominal.hpp"
 #include "gnss/constellation_glonass_nominal.hpp"
 #include "gnss/constellation_gps_nominal.hpp"
+#include "gnss/input_error.hpp"
 #include "gnss/sidereal_time.hpp"
+#include "rinex/rinex_nav.hpp"
 #include "separation/trial_rng.hpp"
 
 namespace sepnav {
@@ -26,10 +33,35 @@ constexpr std::uint64_t kStreamSatClocks = 0x5e9a7a11c0ffee04ULL;
 constexpr std::uint64_t kStreamTimeOffsets = 0x5e9a7a11c0ffee05ULL;
 }  // namespace
 
+namespace {
+
+// The scenario's start (before the per-trial offset): file constellations take the ephemeris nearest it, and a
+// Galileo almanac's 2-bit week is resolved around it, so the cone estimator and every SIL trial see one
+// constellation.
+GpsTime scenario_start(const SilConfig& sil) { return GpsTime{sil.start_week, sil.start_tow_s}; }
+
+// A RINEX navigation file read once per process (a campaign builds its constellations for every trial; a day of
+// four-system records is some thousands of ephemerides).
+std::shared_ptr<const rinex::NavData> nav_file(const std::string& path)
+{
+    static std::mutex mutex;
+    static std::map<std::string, std::shared_ptr<const rinex::NavData>> cache;
+    const std::lock_guard<std::mutex> lock(mutex);
+    auto it = cache.find(path);
+    if (it != cache.end()) return it->second;
+    auto data = std::make_shared<const rinex::NavData>(rinex::read_nav_file(path));
+    cache.emplace(path, data);
+    return data;
+}
+
+}  // namespace
+
 Constellation make_gps_constellation(const SilConfig& sil)
 {
     if (sil.gps_source == "yuma") return load_yuma_almanac(sil.gps_file);
     if (sil.gps_source == "sem") return load_sem_almanac(sil.gps_file);
+    if (sil.gps_source == "rinex")
+        return constellation_from_ephemerides(nav_file(sil.gps_file)->gps, scenario_start(sil), sil.gps_file);
     return load_gps_nominal(std::string(SEPNAV_GNSS_DATA_DIR) + "/gps-nominal-24-slots.csv");
 }
 
@@ -39,9 +71,33 @@ Constellation make_glonass_constellation(const SilConfig& sil)
     return make_glonass_nominal();
 }
 
-Constellation make_galileo_constellation(const SilConfig& sil) { return make_galileo_nominal(galileo_options(sil)); }
+Constellation make_galileo_constellation(const SilConfig& sil)
+{
+    if (sil.galileo_source == "xml") return load_galileo_almanac_xml(sil.galileo_file, scenario_start(sil));
+    if (sil.galileo_source == "rinex")
+        return constellation_from_ephemerides(nav_file(sil.galileo_file)->galileo, GnssSystem::Galileo,
+                                              scenario_start(sil), sil.galileo_file);
+    return make_galileo_nominal(galileo_options(sil));
+}
 
-Constellation make_beidou_constellation(const SilConfig& sil) { return make_beidou_nominal(beidou_options(sil)); }
+Constellation make_beidou_constellation(const SilConfig& sil)
+{
+    if (sil.beidou_source != "rinex") return make_beidou_nominal(beidou_options(sil));
+    Constellation c = constellation_from_ephemerides(nav_file(sil.beidou_file)->beidou, GnssSystem::Beidou,
+                                                     scenario_start(sil), sil.beidou_file);
+    // [gnss] beidou_orbits chooses the groups of a file's satellites too.
+    const BeidouNominalOptions groups = beidou_options(sil);
+    std::vector<SatelliteRecord> kept;
+    for (const SatelliteRecord& s : c.sats)
+        if ((s.orbit_type == kOrbitMeo && groups.meo) || (s.orbit_type == kOrbitIgso && groups.igso) ||
+            (s.orbit_type == kOrbitGeo && groups.geo))
+            kept.push_back(s);
+    if (kept.empty())
+        throw GnssInputError(sil.beidou_file + ": no BeiDou satellite of the groups [gnss] beidou_orbits = \"" +
+                             sil.beidou_orbits + "\" names");
+    c.sats = std::move(kept);
+    return c;
+}
 
 TrialWorld::TrialWorld(const TrialConfig& physics, const SilConfig& sil, std::uint64_t seed, std::uint64_t trial_index)
     : physics_(physics), sil_(sil), trial_index_(trial_index)
@@ -79,14 +135,18 @@ TrialWorld::TrialWorld(const TrialConfig& physics, const SilConfig& sil, std::ui
     bds_.system = GnssSystem::Beidou;
     std::vector<SystemTimeOffset> offsets;
     TrialRng offset_draw(seed ^ kStreamTimeOffsets, trial_index);
+    // (A file's satellites keep their broadcast clocks; the draw is taken from the stream all the same, so the
+    // BeiDou clocks of a trial do not depend on where the Galileo constellation came from.)
     if (sil.use_galileo) {
         gal_ = make_galileo_constellation(sil);
-        draw_satellite_clocks(gal_, sat_clock_rng.next_u64(), {}, &t0_);
+        const std::uint64_t gal_clock_seed = sat_clock_rng.next_u64();
+        if (sil.galileo_source == "nominal") draw_satellite_clocks(gal_, gal_clock_seed, {}, &t0_);
         offsets.push_back(draw_system_time_offset(GnssSystem::Galileo, t0_, offset_draw.next_u64(), sil.time_offset));
     }
     if (sil.use_beidou) {
         bds_ = make_beidou_constellation(sil);
-        draw_satellite_clocks(bds_, sat_clock_rng.next_u64(), {}, &t0_);
+        const std::uint64_t bds_clock_seed = sat_clock_rng.next_u64();
+        if (sil.beidou_source == "nominal") draw_satellite_clocks(bds_, bds_clock_seed, {}, &t0_);
         offsets.push_back(draw_system_time_offset(GnssSystem::Beidou, t0_, offset_draw.next_u64(), sil.time_offset));
     }
     const StoreConstellations cons{&gps_, &glo_, sil.use_galileo ? &gal_ : nullptr, sil.use_beidou ? &bds_ : nullptr};

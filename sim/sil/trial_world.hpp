@@ -68,10 +68,13 @@ private:
     double last_t_s_ = 0.0;
 };
 
-// Builds the constellations a SilConfig names (nominal tables or almanac files).
+// Builds the constellations a SilConfig names: nominal tables, almanac files (GPS YUMA / SEM, GLONASS .agl,
+// Galileo XML) or a RINEX navigation file's ephemerides (GPS, Galileo, BeiDou: the one nearest the scenario's
+// start, [gnss] start_week / start_tow_s, per satellite; constellation_from_ephemeris.hpp). Files throw
+// GnssInputError / rinex::RinexError naming file:line and field.
 Constellation make_gps_constellation(const SilConfig& sil);
 Constellation make_glonass_constellation(const SilConfig& sil);
-Constellation make_galileo_constellation(const SilConfig& sil);  // nominal Walker 24/3/1 and [gnss] galileo_spares
-Constellation make_beidou_constellation(const SilConfig& sil);   // nominal BeiDou-3 ([gnss] beidou_orbits groups)
+Constellation make_galileo_constellation(const SilConfig& sil);  // nominal: Walker 24/3/1 and [gnss] galileo_spares
+Constellation make_beidou_constellation(const SilConfig& sil);   // [gnss] beidou_orbits groups, nominal or file
 
 }  // namespace sepnav

@@ -15,11 +15,14 @@
 #include "gnss/constellation_galileo_nominal.hpp"
 #include "gnss/constellation_gps_nominal.hpp"
 #include "gnss/ephemeris_store.hpp"
+#include "io/physics_keys.hpp"
 #include "rinex/pos_reader.hpp"
 #include "rinex/replay.hpp"
 #include "rinex/rinex_writer.hpp"
 #include "rinex/station_sim.hpp"
 #include "rinex_test_util.hpp"
+#include "sil/sil_config.hpp"
+#include "sil/trial_world.hpp"
 
 using namespace sepnav;
 using namespace sepnav::rinex;
@@ -325,6 +328,84 @@ void compare(const KeplerEphemeris& a, const KeplerEphemeris& b)
     for (std::size_t k = 0; k < sizeof x / sizeof x[0]; ++k) near_rel(*x[k], *y[k], names[k], b.prn);
 }
 
+// The SIL's constellations from a RINEX navigation file (gps_source / galileo_source / beidou_source = rinex): a
+// file written from the nominal GPS, Galileo and BeiDou-3 constellations gives, in a trial, the same satellites at
+// the same places as the nominal trial (to the centimetre: RINEX's 12 digits), and the same satellites reported.
+void test_sil_constellations_from_a_navigation_file(void** state)
+{
+    (void)state;
+    SilConfig nominal;
+    parse_systems("all", nominal);
+    nominal.duration_s = 120.0;
+    const GpsTime t0{nominal.start_week, nominal.start_tow_s};
+    Constellation gps = make_gps_constellation(nominal), gal = make_galileo_constellation(nominal),
+                  bds = make_beidou_constellation(nominal);
+    for (Constellation* c : {&gps, &gal, &bds}) draw_satellite_clocks(*c, 41, {}, &t0);
+    const StoreConstellations cons{&gps, nullptr, &gal, &bds};
+    // Around the start: the picked records are the ones nearest it, whichever toe grid each system has.
+    const EphemerisStore store(cons, {}, gps_add_s(t0, -7200.0), gps_add_s(t0, 7200.0));
+    const std::string p = rinex_test::tmp_path("sil_constellations_MN.rnx");
+    {
+        NavHeader h;
+        h.leap_seconds = 18;
+        NavWriter w(p, h);
+        for (const auto& [prn, v] : store.gps())
+            for (const GpsEphemeris& e : v) w.write(e);
+        for (const auto* m : {&store.galileo(), &store.beidou()})
+            for (const auto& [prn, v] : *m)
+                for (const KeplerEphemeris& e : v) w.write(e);
+        w.close();
+    }
+    SilConfig files = nominal;
+    files.gps_source = files.galileo_source = files.beidou_source = "rinex";
+    files.gps_file = files.galileo_file = files.beidou_file = p;
+    assert_int_equal(make_galileo_constellation(files).sats.size(), gal.sats.size());
+    assert_int_equal(make_beidou_constellation(files).sats.size(), bds.sats.size());
+    // beidou_orbits chooses a file's groups too.
+    SilConfig meo_only = files;
+    meo_only.beidou_orbits = "meo";
+    assert_int_equal(make_beidou_constellation(meo_only).sats.size(), 24);
+
+    const TrialConfig physics = io::trial_config_from(io::default_scenario(sil_schema()));
+    TrialWorld a(physics, nominal, 7, 3), b(physics, files, 7, 3);
+    double worst = 0.0;
+    long same_sets = 0, epochs = 0, truths = 0;
+    for (int64_t k = 0; k < a.num_epochs(); k += 10) {
+        const WorldEpoch wa = a.epoch(k), wb = b.epoch(k);
+        assert_int_equal(wa.gnss.truth.size(), wb.gnss.truth.size());
+        for (size_t i = 0; i < wa.gnss.truth.size(); ++i) {
+            const SatelliteTruth &x = wa.gnss.truth[i], &y = wb.gnss.truth[i];
+            assert_int_equal(static_cast<int>(x.system), static_cast<int>(y.system));
+            assert_int_equal(x.id, y.id);
+            if (x.system == GnssSystem::Glonass || !x.ephemeris_valid) continue;
+            worst = std::max(worst, (x.sat_pos_m - y.sat_pos_m).norm());
+            ++truths;
+        }
+        auto ids = [](const GnssEpoch& g) {
+            std::vector<std::pair<int, int>> v;
+            for (const GnssObservation& o : g.obs) v.emplace_back(static_cast<int>(o.system), o.id);
+            return v;
+        };
+        same_sets += ids(wa.gnss) == ids(wb.gnss) ? 1 : 0;
+        ++epochs;
+    }
+    std::fprintf(stderr, "file vs nominal constellations: %ld satellite states, worst %.3g m; same reported set in "
+                         "%ld of %ld epochs\n", truths, worst, same_sets, epochs);
+    assert_true(truths > 30 * epochs);
+    assert_true(worst < 0.02);
+    assert_int_equal(same_sets, epochs);
+    // The SIL's configuration check reads the files as the trials will, and names the key for a bad one.
+    SilConfig stale = files;
+    stale.start_week += 3;
+    bool threw = false;
+    try {
+        (void)make_galileo_constellation(stale);
+    } catch (const GnssInputError& e) {
+        threw = std::string(e.what()).find("days from the trial start") != std::string::npos;
+    }
+    assert_true(threw);
+}
+
 void test_writer_read_back(void** state)
 {
     (void)state;
@@ -626,6 +707,7 @@ int main()
         cmocka_unit_test(test_time_system_corrections),
         cmocka_unit_test(test_galileo_and_beidou_observations),
         cmocka_unit_test(test_writer_read_back),
+        cmocka_unit_test(test_sil_constellations_from_a_navigation_file),
         cmocka_unit_test(test_four_system_station_noise_free),
         cmocka_unit_test(test_four_system_station_with_noise),
         cmocka_unit_test(test_rtklib_reads_the_written_files),
