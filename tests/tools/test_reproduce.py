@@ -174,6 +174,39 @@ def test_missing_binary_is_one_clear_line_not_a_traceback(tmp_path, capsys):
     assert "Traceback" not in err
 
 
+def test_the_cache_is_keyed_by_the_sepnav_binary(tmp_path, monkeypatch):
+    # Two builds whose binaries differ by one byte: the same campaign gets two cache folders, and a build reuses
+    # only its own finished runs.
+    from sepnav_tools.reproduce import runner
+
+    calls = []
+
+    def fake_sepnav(cmd, what):
+        calls.append(cmd)
+        pathlib.Path(cmd[cmd.index("--out") + 1]).mkdir(parents=True)
+        return ""
+
+    monkeypatch.setattr(runner, "run_cmd", fake_sepnav)
+    builds = []
+    for k, tail in enumerate([b"", b"\0"]):
+        b = tmp_path / f"build{k}"
+        (b / "bin").mkdir(parents=True)
+        exe = b / "bin" / "sepnav"
+        exe.write_bytes(b"#!/bin/sh\n" + tail)
+        exe.chmod(0o755)
+        builds.append(b)
+    cache = tmp_path / "cache"
+    r0, r1 = runner.Runner(builds[0], cache), runner.Runner(builds[1], cache)
+    assert r0.binary != r1.binary
+    out0 = r0.campaign("c", "[sil]\n", 3)
+    out1 = r1.campaign("c", "[sil]\n", 3)
+    assert out0 != out1 and len(calls) == 2
+    (out0 / "summary.json").write_text("{}")
+    again = runner.Runner(builds[0], cache)
+    assert again.campaign("c", "[sil]\n", 3) == out0
+    assert len(calls) == 2 and again.timings[-1].cached
+
+
 # ------------------------------------------------------------------------------------------ end to end
 @pytest.fixture(scope="module")
 def tiny_run(tmp_path_factory, build_dir):

@@ -873,8 +873,8 @@ def footer(res, total_s, machine, date):
         unique.setdefault(run.name, run)
     computed = sum(1 for run in unique.values() if not run.cached)
     compute = sum(run.seconds for run in unique.values()) + res.render_s
-    # The cache is keyed by the scenario text, trials, seed and estimator, not by sepnav's version: name every
-    # version the campaigns behind the tables came from.
+    # The cache is keyed by the scenario text, trials, seed, estimator and the sepnav binary's bytes, so every run
+    # comes from this build; the versions the summaries record are named all the same (a check, and a record).
     versions = {}
     for group in (res.grid, res.sil, res.grid_alm, res.grid_noblock):
         for pts in (group or {}).values():

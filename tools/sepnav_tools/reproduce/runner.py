@@ -105,6 +105,20 @@ def scenario_text(base, overrides, comment):
     return "\n".join(lines) + "\n"
 
 
+def binary_key(exe):
+    """Identity of the sepnav binary: a hash of its bytes. It is part of every cache key, so a rebuilt sepnav (any
+    change of the code, or of the version its configure recorded) computes every run again instead of reusing
+    numbers an older program made."""
+    h = hashlib.sha256()
+    try:
+        with open(exe, "rb") as f:
+            for block in iter(lambda: f.read(1 << 20), b""):
+                h.update(block)
+    except OSError as e:
+        raise ReproduceError(f"{exe}: cannot read the sepnav binary ({e.strerror})") from None
+    return h.hexdigest()[:16]
+
+
 def text_key(*parts):
     h = hashlib.sha256()
     for p in parts:
@@ -191,6 +205,7 @@ class Runner:
 
     def __init__(self, build, cache, jobs=2, seed=1):
         self.exe = find_sepnav(build)
+        self.binary = binary_key(self.exe)
         self.cache = pathlib.Path(cache)
         self.jobs = jobs
         self.seed = seed
@@ -202,7 +217,7 @@ class Runner:
 
     def campaign(self, name, text, trials, estimator="cone"):
         """Run (or reuse) a campaign of this scenario text; returns its folder."""
-        key = text_key(text, trials, self.seed, estimator)
+        key = text_key(text, trials, self.seed, estimator, self.binary)
         scen = self.scenarios / f"{name}-{key}.toml"
         out = self.runs / f"{name}-{estimator}-{trials}-{key}"
         if (out / "summary.json").is_file() and (out / "done").is_file():
@@ -246,7 +261,7 @@ class Runner:
 
     def dispersion(self, name, args, samples):
         """sepnav dispersion with --samples-csv; returns a Dispersion (json summary, rows of samples), cached."""
-        key = text_key(" ".join(map(str, args)), samples, self.seed)
+        key = text_key(" ".join(map(str, args)), samples, self.seed, self.binary)
         out = self.runs / f"dispersion-{name}-{samples}-{key}"
         out.mkdir(parents=True, exist_ok=True)
         jpath, cpath = out / "summary.json", out / "samples.csv"
