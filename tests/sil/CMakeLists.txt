@@ -31,6 +31,7 @@ set_tests_properties(sil_modes_udpm_vs_memq_and_faults PROPERTIES TIMEOUT 600 LA
   ENVIRONMENT "PATH=${CMAKE_SOURCE_DIR}/.venv/bin:$ENV{PATH}")
 
 sepnav_add_cmocka_test(NAME test_sil_sim_vs_fsw SOURCES test_sim_vs_fsw.cpp LIBS sepnav_sim_sil LABELS sil TIMEOUT 600)
+target_compile_definitions(test_sil_sim_vs_fsw PRIVATE SEPNAV_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 sepnav_cxx_warnings(test_sil_sim_vs_fsw)
 
 sepnav_add_cmocka_test(NAME test_fsw_node_config SOURCES test_fsw_node_config.c LIBS sepnav_fsw_lcm LABELS sil)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "io/physics_keys.hpp"
+#include "rinex/rinex_nav.hpp"
 #include "sil/in_process.hpp"
 #include "sil/lcm_messages.hpp"
 #include "sil/reference_fix.hpp"
@@ -184,6 +185,81 @@ void test_galileo_beidou_positions_agree_between_sim_and_fsw(void**)
     assert_true(worst_clk < 1e-12);
 }
 
+// Real broadcast records (tests/data/rinex-brdm-2023073: an excerpt of DLR's merged BRDM file of 2023-03-14, GPS,
+// GLONASS, Galileo, BeiDou GEO C01 / C02): the simulator's and the fsw's user algorithms on the same bytes agree
+// to the millimetre, the GEOs stay geostationary over +-3 h (a wrong sign of the ICD's 5 deg tilt would swing them
+// by degrees of latitude), and consecutive data
+// sets of a satellite meet between their reference times (a wrong GEO rotation or time scale would put them
+// kilometres apart).
+void test_real_multignss_records_agree_between_sim_and_fsw(void**)
+{
+    const rinex::NavData d =
+        rinex::read_nav_file(std::string(SEPNAV_TEST_DATA_DIR) + "/rinex-brdm-2023073/BRDM00DLR_S_20230730000_01D_MN.rnx");
+    assert_int_equal(static_cast<int>(d.gps.size()), 6);
+    assert_int_equal(static_cast<int>(d.galileo.size()), 6);
+    assert_int_equal(static_cast<int>(d.beidou.size()), 6);
+    double worst_m = 0.0, worst_v = 0.0, worst_meet = 0.0;
+    std::vector<KeplerEphemeris> all = d.galileo;
+    all.insert(all.end(), d.beidou.begin(), d.beidou.end());
+    for (size_t i = 0; i < all.size(); ++i) {
+        const KeplerEphemeris& e = all[i];
+        sepnav_kepler_ephemeris_t msg;
+        through_bytes(to_lcm(e, 0), &msg, &sepnav_kepler_ephemeris_t_decode);
+        fsw_kepler_ephemeris_t fe;
+        fsw_lcm_to_kep_eph(&msg, &fe);
+        assert_int_equal(fsw_kep_eph_check(&fe), FSW_OK);
+        fsw_kep_eph_slot_t slot;
+        fsw_kep_eph_pack(&fe, &slot);
+        const GpsTime toe = from_system_time(e.system, e.week, e.toe_s);
+        for (double dt = -3600.0; dt <= 3600.0; dt += 599.0) {
+            const GpsTime t = gps_add_s(toe, dt);
+            const KeplerSatState s = kepler_ephemeris_state(e, t);
+            fsw_sat_state_t f;
+            assert_int_equal(fsw_kep_sat_state(&slot, fsw_gps_time_t{t.week, t.tow_s}, &f), FSW_OK);
+            worst_m = std::max(worst_m, dist(s.pos_m, f.pos_m));
+            worst_v = std::max(worst_v, dist(s.vel_m_s, f.vel_m_s));
+        }
+        // The next data set of the same satellite, where the two reference times meet.
+        if (i + 1 < all.size() && all[i + 1].prn == e.prn && all[i + 1].system == e.system) {
+            const GpsTime mid = gps_add_s(toe, 0.5 * gps_diff_s(from_system_time(all[i + 1].system, all[i + 1].week,
+                                                                                  all[i + 1].toe_s), toe));
+            worst_meet = std::max(worst_meet, (kepler_ephemeris_state(e, mid).pos_m -
+                                               kepler_ephemeris_state(all[i + 1], mid).pos_m).norm());
+        }
+        if (e.system == GnssSystem::Beidou) {
+            // Geostationary over +-3 h: radius, latitude and longitude nearly fixed (the GK frame's i0 is 5.2 deg,
+            // the true inclination 1-2 deg; the wrong sign of the tilt would give ~10 deg and swing the latitude).
+            double lat_max = 0.0, lon_min = 1e9, lon_max = -1e9;
+            for (double dt = -10800.0; dt <= 10800.0; dt += 900.0) {
+                const Eigen::Vector3d r = kepler_ephemeris_state(e, gps_add_s(toe, dt)).pos_m;
+                assert_true(std::fabs(r.norm() - 42164.2e3) < 100e3);
+                const double lon = std::atan2(r.y(), r.x()) * 180.0 / M_PI;
+                lat_max = std::max(lat_max, std::fabs(std::asin(r.z() / r.norm()) * 180.0 / M_PI));
+                lon_min = std::min(lon_min, lon);
+                lon_max = std::max(lon_max, lon);
+            }
+            print_message("C%02d, toe %.0f: |latitude| <= %.3f deg, longitude %.3f .. %.3f deg E over +-3 h\n", e.prn,
+                          e.toe_s, lat_max, lon_min, lon_max);
+            assert_true(lat_max < 3.0);
+            assert_true(lon_max - lon_min < 0.5);
+        } else {
+            assert_true(std::fabs(kepler_ephemeris_state(e, toe).pos_m.norm() - 29600e3) < 100e3);
+        }
+    }
+    for (size_t i = 0; i + 1 < d.gps.size(); ++i)
+        if (d.gps[i + 1].prn == d.gps[i].prn) {
+            const GpsTime a{d.gps[i].week, d.gps[i].toe_s}, b{d.gps[i + 1].week, d.gps[i + 1].toe_s};
+            const GpsTime mid = gps_add_s(a, 0.5 * gps_diff_s(b, a));
+            worst_meet = std::max(worst_meet, (gps_ephemeris_state(d.gps[i], mid).pos_m -
+                                               gps_ephemeris_state(d.gps[i + 1], mid).pos_m).norm());
+        }
+    print_message("real records: sim vs fsw worst position %.3g m, velocity %.3g m/s; consecutive data sets meet "
+                  "within %.3g m\n", worst_m, worst_v, worst_meet);
+    assert_true(worst_m < 1e-3);
+    assert_true(worst_v < 1e-4);
+    assert_true(worst_meet < 10.0);
+}
+
 // Every system through the in-process SIL, noise-free: fsw fixes from mixed groups within 0.1 m of truth.
 void test_four_system_noise_free_fixes_within_0_1_m(void**)
 {
@@ -283,6 +359,7 @@ int main()
         cmocka_unit_test(test_gps_positions_agree_between_sim_and_fsw),
         cmocka_unit_test(test_glonass_positions_agree_between_sim_and_fsw),
         cmocka_unit_test(test_galileo_beidou_positions_agree_between_sim_and_fsw),
+        cmocka_unit_test(test_real_multignss_records_agree_between_sim_and_fsw),
         cmocka_unit_test(test_four_system_noise_free_fixes_within_0_1_m),
         cmocka_unit_test(test_noise_free_measurements_give_fixes_within_0_1_m),
         cmocka_unit_test(test_reference_fix_needs_four_satellites_with_ephemeris),

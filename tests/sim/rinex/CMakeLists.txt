@@ -45,5 +45,6 @@ sepnav_add_cmocka_test(NAME test_rinex_multignss SOURCES test_rinex_multignss.cp
   LABELS sim rinex TIMEOUT 120)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp_test_rinex_multignss)
 target_compile_definitions(test_rinex_multignss PRIVATE
-  SEPNAV_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp_test_rinex_multignss")
+  SEPNAV_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp_test_rinex_multignss"
+  SEPNAV_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 sepnav_cxx_warnings(test_rinex_multignss)

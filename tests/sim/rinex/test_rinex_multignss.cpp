@@ -394,6 +394,19 @@ void test_sil_constellations_from_a_navigation_file(void** state)
     assert_true(truths > 30 * epochs);
     assert_true(worst < 0.02);
     assert_int_equal(same_sets, epochs);
+    // A real file (tests/data/rinex-brdm-2023073): its two GPS, two Galileo and two BeiDou GEO satellites, the
+    // records nearest a start on 2023-03-14 01:00 GPS.
+    SilConfig real = files;
+    real.gps_file = real.galileo_file = real.beidou_file =
+        std::string(SEPNAV_TEST_DATA_DIR) + "/rinex-brdm-2023073/BRDM00DLR_S_20230730000_01D_MN.rnx";
+    real.start_week = 2253;
+    real.start_tow_s = 176400.0;
+    assert_int_equal(make_gps_constellation(real).sats.size(), 2);
+    assert_int_equal(make_galileo_constellation(real).sats.size(), 2);
+    const Constellation real_bds = make_beidou_constellation(real);
+    assert_int_equal(real_bds.sats.size(), 2);
+    for (const SatelliteRecord& s : real_bds.sats) assert_int_equal(s.orbit_type, kOrbitGeo);
+    assert_true(gps_diff_s(real_bds.sats[0].orbit.t_ref, GpsTime{2253, 176414.0}) == 0.0);  // C01 toe nearest
     // The SIL's configuration check reads the files as the trials will, and names the key for a bad one.
     SilConfig stale = files;
     stale.start_week += 3;
