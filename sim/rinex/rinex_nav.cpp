@@ -65,12 +65,20 @@ std::vector<SystemTimeOffset> time_offsets_of(const NavHeader& h, std::string* b
         o.system = GnssSystem::Beidou;
         o.t_ref = from_system_time(GnssSystem::Beidou, h.bdut.week, h.bdut.t_ref_s);
         const GpsTime tg{h.gput.week, static_cast<double>(h.gput.t_ref_s)};
-        const double apart_s = gps_diff_s(o.t_ref, tg);
+        double apart_s = gps_diff_s(o.t_ref, tg);
+        src = "BDUT-GPUT";
+        // DLR's merged BRDM files write BDUT's reference as a GPS week and GPS seconds ("14 2253": BDT 0 s of BDT
+        // week 897): read so when the BDT reading lies weeks from GPUT and the GPS one does not.
+        const GpsTime as_gps{h.bdut.week, static_cast<double>(h.bdut.t_ref_s)};
+        if (std::fabs(apart_s) > 2.0 * 604800.0 && std::fabs(gps_diff_s(as_gps, tg)) <= 2.0 * 604800.0) {
+            o.t_ref = as_gps;
+            apart_s = gps_diff_s(as_gps, tg);
+            src = "BDUT-GPUT (BDUT's reference time read as GPS week and seconds)";
+        }
         if (std::fabs(apart_s) <= 2.0 * 604800.0) {
             o.a0_s = h.bdut.a0_s - (h.gput.a0_s + h.gput.a1 * apart_s);
             o.a1 = h.bdut.a1 - h.gput.a1;
             out.push_back(o);
-            src = "BDUT-GPUT";
         } else {
             src = "none (BDUT and GPUT reference times " + std::to_string(static_cast<long>(apart_s / 86400.0)) +
                   " days apart)";

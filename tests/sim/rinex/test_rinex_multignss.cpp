@@ -407,6 +407,19 @@ void test_sil_constellations_from_a_navigation_file(void** state)
     assert_int_equal(real_bds.sats.size(), 2);
     for (const SatelliteRecord& s : real_bds.sats) assert_int_equal(s.orbit_type, kOrbitGeo);
     assert_true(gps_diff_s(real_bds.sats[0].orbit.t_ref, GpsTime{2253, 176414.0}) == 0.0);  // C01 toe nearest
+    // Its header writes BDUT's reference time as GPS week 2253, 14 s (BDT 0 s): BDT - GPST = BDUT - GPUT there,
+    // -0.931 ns - (2.794 ns + 1.6875e-14 (14 - 503808 s)) = +4.777 ns.
+    const NavData rd = read_nav_file(real.gps_file);
+    assert_true(rd.header.beidou_offset_source.find("GPS week") != std::string::npos);
+    bool bds_offset = false;
+    for (const SystemTimeOffset& o : rd.header.time_offsets)
+        if (o.system == GnssSystem::Beidou) {
+            bds_offset = true;
+            assert_true(gps_diff_s(o.t_ref, GpsTime{2253, 14.0}) == 0.0);
+            assert_true(std::fabs(o.a0_s - (-9.3132257462e-10 - (2.7939677238e-09 + 1.687538997e-14 * (14.0 - 503808.0)))) <
+                        1e-18);
+        }
+    assert_true(bds_offset);
     // The SIL's configuration check reads the files as the trials will, and names the key for a bad one.
     SilConfig stale = files;
     stale.start_week += 3;
