@@ -38,6 +38,8 @@
       "consecutive epochs at or above acq_cn0_dbhz before TRACKING") \
     X(lose_epochs, tracking.lose_epochs, INT, 1, 255, CLOSED, "epochs", \
       "consecutive epochs below trk_cn0_dbhz before LOST") \
+    X(channels, tracking.channels, INT, 1, FSW_MAX_CHANNELS, CLOSED, "", \
+      "receiver channels (one satellite each) the tracking allocates; the rest of the FSW_MAX_CHANNELS stay idle") \
     X(max_gap_s, tracking.max_gap_s, DOUBLE, 0.0, 1.0e6, LO_OPEN, "s", \
       "a longer gap between accepted epochs drops every lock") \
     X(pr_jump_m, tracking.pr_jump_m, DOUBLE, 0.0, 1.0e9, LO_OPEN, "m", \

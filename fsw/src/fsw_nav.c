@@ -26,8 +26,10 @@ static void output_reset(fsw_nav_output_t *out)
 
 static void report_channels(const fsw_nav_state_t *st, fsw_gps_time_t now, fsw_nav_output_t *out)
 {
-    out->num_channels = FSW_MAX_CHANNELS;
-    for (int c = 0; c < FSW_MAX_CHANNELS; ++c) {
+    /* the receiver's channels (tracking.channels, checked at init); the ones beyond stay idle and unreported */
+    const int n_ch = st->cfg.tracking.channels;
+    out->num_channels = (int16_t)n_ch;
+    for (int c = 0; c < n_ch; ++c) {
         const fsw_channel_t *k = &st->ch[c];
         fsw_channel_report_t *r = &out->channels[c];
         r->system = k->system;

@@ -21,6 +21,7 @@ void fsw_nav_config_default(fsw_nav_config_t *cfg)
     c.tracking.trk_cn0_dbhz = FSW_DEFAULT_TRK_CN0_DBHZ;
     c.tracking.acq_epochs = FSW_DEFAULT_ACQ_EPOCHS;
     c.tracking.lose_epochs = FSW_DEFAULT_LOSE_EPOCHS;
+    c.tracking.channels = FSW_DEFAULT_CHANNELS;
     c.tracking.max_gap_s = FSW_DEFAULT_MAX_GAP_S;
     c.tracking.pr_jump_m = FSW_DEFAULT_PR_JUMP_M;
     c.tracking.max_doppler_rate_hz_s = FSW_DEFAULT_MAX_DOPPLER_RATE_HZ_S;

@@ -106,8 +106,17 @@ void fsw_tracking_update(fsw_channel_t ch[FSW_MAX_CHANNELS], const fsw_tracking_
         taken[i] = 0;
     }
     const int gap = dt_s > cfg->max_gap_s;
+    /* the receiver's channels (tracking.channels): the validator keeps it in 1..FSW_MAX_CHANNELS; clamped here so a
+     * direct caller's value can never index past the array */
+    const int n_ch = cfg->channels < 0 ? 0 : (cfg->channels > FSW_MAX_CHANNELS ? FSW_MAX_CHANNELS : cfg->channels);
+    for (int c = n_ch; c < FSW_MAX_CHANNELS; ++c) {
+        if (ch[c].state != FSW_CH_IDLE) {
+            channel_clear(&ch[c]);
+        }
+        ch_obs[c] = -1;
+    }
 
-    for (int c = 0; c < FSW_MAX_CHANNELS; ++c) {
+    for (int c = 0; c < n_ch; ++c) {
         fsw_channel_t *k = &ch[c];
         ch_obs[c] = -1;
         if (k->state == FSW_CH_IDLE) {
@@ -172,13 +181,13 @@ void fsw_tracking_update(fsw_channel_t ch[FSW_MAX_CHANNELS], const fsw_tracking_
         }
         taken[best] = 1;
         int slot = -1;
-        for (int c = 0; c < FSW_MAX_CHANNELS && slot < 0; ++c) {
+        for (int c = 0; c < n_ch && slot < 0; ++c) {
             if (ch[c].state == FSW_CH_IDLE) {
                 slot = c;
             }
         }
         if (slot < 0) {
-            for (int c = 0; c < FSW_MAX_CHANNELS; ++c) {
+            for (int c = 0; c < n_ch; ++c) {
                 if (ch[c].state != FSW_CH_TRACKING && ch[c].cn0_dbhz < obs[best].cn0_dbhz &&
                     (slot < 0 || ch[c].cn0_dbhz < ch[slot].cn0_dbhz)) {
                     slot = c;

@@ -189,6 +189,39 @@ static void test_config_set_by_key(void **state)
     assert_true(fsw_config_field_get(NULL, 0) == 0.0);
 }
 
+/* tracking.channels (key channels): 1..FSW_MAX_CHANNELS, default FSW_MAX_CHANNELS; 0 and FSW_MAX_CHANNELS + 1 are
+ * refused naming the field, by the validator, fsw_nav_init and the setter. */
+static void test_config_channels_bounds(void **state)
+{
+    (void)state;
+    const int i = fsw_config_field_index("channels", 8);
+    assert_true(i >= 0);
+    const fsw_config_field_t *f = fsw_config_field(i);
+    assert_int_equal(f->type, FSW_FIELD_INT);
+    assert_true(f->lo == 1.0 && f->hi == (double)FSW_MAX_CHANNELS);
+    assert_int_equal(f->offset, (unsigned)offsetof(fsw_nav_config_t, tracking.channels));
+    fsw_nav_config_t c;
+    fsw_config_fault_t fault;
+    fsw_nav_config_default(&c);
+    assert_int_equal(c.tracking.channels, FSW_MAX_CHANNELS);
+    const int bad[2] = {0, FSW_MAX_CHANNELS + 1};
+    for (int k = 0; k < 2; ++k) {
+        fsw_nav_config_default(&c);
+        c.tracking.channels = bad[k];
+        assert_int_equal(fsw_nav_config_check(&c, &fault), FSW_E_RANGE);
+        assert_int_equal(fault.field, i);
+        assert_int_equal(fault.rule, -1);
+        assert_int_equal(fsw_nav_init(&g_st, &c), FSW_E_RANGE);
+        fsw_nav_config_default(&c);
+        assert_int_equal(fsw_nav_config_set(&c, "channels", (double)bad[k]), FSW_E_RANGE);
+        assert_int_equal(c.tracking.channels, FSW_MAX_CHANNELS);
+    }
+    assert_int_equal(fsw_nav_config_set(&c, "channels", 1.0), FSW_OK);
+    assert_int_equal(fsw_nav_init(&g_st, &c), FSW_OK);
+    assert_int_equal(fsw_nav_config_set(&c, "channels", 12.0), FSW_OK);
+    assert_int_equal(c.tracking.channels, 12);
+}
+
 /* fsw_nav_init keeps the caller's configuration as given; the fix's radius band comes from max_alt_m into each
  * fix's prior (fsw_lsq_radius_band), so there is nothing for it to overwrite. */
 static void test_config_init_never_rewrites_the_configuration(void **state)
@@ -244,6 +277,7 @@ int main(void)
         cmocka_unit_test(test_config_every_field_refused_outside_its_bounds),
         cmocka_unit_test(test_config_rules_between_fields),
         cmocka_unit_test(test_config_set_by_key),
+        cmocka_unit_test(test_config_channels_bounds),
         cmocka_unit_test(test_config_init_never_rewrites_the_configuration),
         cmocka_unit_test(test_config_lsq_options_check_uses_the_table),
     };

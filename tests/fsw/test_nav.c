@@ -186,6 +186,54 @@ static void test_nav_channel_report_and_counters(void **state)
     }
 }
 
+/* "My receiver has N channels" (tracking.channels): 12 satellites offered to 5 configured channels. The 5 strongest
+ * (C/N0, then PRN) get channels, every other channel stays idle, the report has 5 entries, and the full fix comes at
+ * 30 s from those 5. */
+static void test_nav_configured_channels_take_the_strongest(void **state)
+{
+    (void)state;
+    tn_world_t w;
+    tn_world_init(&w, 1, 200.0e3, 100.0, 0.0);
+    fsw_nav_config_t cfg;
+    fsw_nav_config_default(&cfg);
+    assert_int_equal(cfg.tracking.channels, FSW_MAX_CHANNELS);
+    cfg.tracking.channels = 5;
+    assert_int_equal(fsw_nav_init(&g_st, &cfg), FSW_OK);
+    load_ephemerides(&g_st, &w);
+    fsw_nav_output_t out;
+    for (int k = 0; k <= 30; ++k) {
+        tn_epoch(&w, TN_TOE + 100.0 + k, -5.0 * DEG, 12, &g_ep);
+        assert_int_equal(fsw_nav_step(&g_st, &g_ep, &out), FSW_OK);
+    }
+    assert_true(g_ep.num_obs > 5);
+    assert_int_equal(out.num_channels, 5);
+    for (int c = 5; c < FSW_MAX_CHANNELS; ++c) {
+        assert_int_equal(g_st.ch[c].state, FSW_CH_IDLE);
+    }
+    /* the weakest tracked signal is at least as strong as every one left out */
+    float weakest = 1e9f;
+    for (int c = 0; c < 5; ++c) {
+        assert_int_equal(out.channels[c].state, FSW_CH_TRACKING);
+        weakest = out.channels[c].cn0_dbhz < weakest ? out.channels[c].cn0_dbhz : weakest;
+    }
+    int left_out = 0;
+    for (int i = 0; i < g_ep.num_obs; ++i) {
+        int tracked = 0;
+        for (int c = 0; c < 5; ++c) {
+            tracked |= out.channels[c].prn == g_ep.obs[i].prn;
+        }
+        if (!tracked) {
+            ++left_out;
+            assert_true(g_ep.obs[i].cn0_dbhz <= weakest);
+        }
+    }
+    assert_int_equal(left_out, g_ep.num_obs - 5);
+    assert_int_equal(out.status, FSW_OK);
+    assert_int_equal(out.problem, FSW_PROBLEM_FULL);
+    assert_int_equal(out.num_used, 5);
+    assert_int_equal(out.group_size[FSW_MODE_HOT], 5);
+}
+
 static void test_nav_same_inputs_give_bit_identical_outputs(void **state)
 {
     (void)state;
@@ -242,6 +290,7 @@ int main(void)
         cmocka_unit_test(test_nav_limited_problem_holds_the_clock_from_the_last_full_fix),
         cmocka_unit_test(test_nav_limited_problem_before_any_full_fix_uses_the_prior),
         cmocka_unit_test(test_nav_channel_report_and_counters),
+        cmocka_unit_test(test_nav_configured_channels_take_the_strongest),
         cmocka_unit_test(test_nav_same_inputs_give_bit_identical_outputs),
         cmocka_unit_test(test_nav_first_and_warm_fixes_converge_in_few_iterations),
     };

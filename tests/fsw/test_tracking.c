@@ -30,6 +30,7 @@ static void script_init(script_t *s, int acq_epochs, int lose_epochs)
     s->cfg.trk_cn0_dbhz = 26.0;
     s->cfg.acq_epochs = acq_epochs;
     s->cfg.lose_epochs = lose_epochs;
+    s->cfg.channels = FSW_MAX_CHANNELS;
     s->cfg.max_gap_s = 10.0;
     s->cfg.pr_jump_m = 300.0;
     s->cfg.max_doppler_rate_hz_s = 200.0;
@@ -237,32 +238,42 @@ static void test_gap_between_epochs_breaks_every_lock(void **state)
     assert_true(fsw_channel_lock_time(find(&s, 1, 1), t55) == 0.0);
 }
 
-static void test_allocation_gives_channels_to_strongest_and_never_preempts_tracking(void **state)
+/* n_ch channels configured (tracking.channels), n_ch + 6 signals offered: PRN p at 30 + p/2 dB-Hz (one system: the
+ * tracking does not check PRNs, fsw_obs_check does). PRN 6..n_ch + 6 reach the 33 dB-Hz acquisition threshold
+ * (n_ch + 1 signals); the n_ch strongest, PRN 7..n_ch + 6, get the channels, PRN 6 none, and every channel from n_ch
+ * on stays IDLE. Then no preemption of TRACKING channels, and a LOST one goes to a new strong signal. */
+static void allocation_at_capacity(int n_ch)
 {
-    (void)state;
     script_t s;
     script_init(&s, 3, 1); /* acquisition takes 3 epochs so ACQUIRING channels exist to be preempted */
-    /* 30 GPS signals, 24 channels: PRN p at 30 + p/2 dB-Hz. PRN 6..30 reach the 33 dB-Hz acquisition threshold
-     * (25 signals); the 24 strongest, PRN 7..30, get the channels. */
-    for (int p = 1; p <= 30; ++p) {
+    s.cfg.channels = n_ch;
+    const int n_sig = n_ch + 6;
+    assert_true(n_sig + 1 <= FSW_MAX_OBS);
+    for (int p = 1; p <= n_sig; ++p) {
         script_add(&s, 1, p, (float)(30.0 + 0.5 * p), 0);
     }
     script_step(&s, 0);
     for (int p = 1; p <= 6; ++p) {
         assert_null(find(&s, 1, p));
     }
-    for (int p = 7; p <= 30; ++p) {
+    for (int p = 7; p <= n_sig; ++p) {
         assert_non_null(find(&s, 1, p));
     }
+    for (int c = 0; c < FSW_MAX_CHANNELS; ++c) {
+        assert_int_equal(s.ch[c].state == FSW_CH_IDLE, c >= n_ch);
+        if (c >= n_ch) {
+            assert_int_equal(s.ch_obs[c], -1);
+        }
+    }
     for (int t = 1; t <= 2; ++t) {
-        for (int p = 1; p <= 30; ++p) {
+        for (int p = 1; p <= n_sig; ++p) {
             script_add(&s, 1, p, (float)(30.0 + 0.5 * p), t);
         }
         script_step(&s, t);
     }
     assert_int_equal(find(&s, 1, 7)->state, FSW_CH_TRACKING);
     /* A new strong GLONASS signal: every channel is TRACKING, nothing is preempted. */
-    for (int p = 1; p <= 30; ++p) {
+    for (int p = 1; p <= n_sig; ++p) {
         script_add(&s, 1, p, (float)(30.0 + 0.5 * p), 3);
     }
     script_add(&s, 2, 1, 50.0f, 3);
@@ -270,14 +281,88 @@ static void test_allocation_gives_channels_to_strongest_and_never_preempts_track
     assert_null(find(&s, 2, 1));
     /* PRN 7 fades below the tracking threshold: its channel is LOST, hence the weakest non-tracking one, and
      * the GLONASS signal takes it in the same epoch. */
-    for (int p = 1; p <= 30; ++p) {
+    for (int p = 1; p <= n_sig; ++p) {
         script_add(&s, 1, p, p == 7 ? 20.0f : (float)(30.0 + 0.5 * p), 4);
     }
     script_add(&s, 2, 1, 50.0f, 4);
     script_step(&s, 4);
     assert_null(find(&s, 1, 7));
     assert_non_null(find(&s, 2, 1));
-    assert_int_equal(find(&s, 1, 8)->state, FSW_CH_TRACKING);
+    if (n_ch >= 2) {
+        assert_int_equal(find(&s, 1, 8)->state, FSW_CH_TRACKING);
+    }
+    for (int c = n_ch; c < FSW_MAX_CHANNELS; ++c) {
+        assert_int_equal(s.ch[c].state, FSW_CH_IDLE);
+    }
+}
+
+static void test_allocation_gives_channels_to_strongest_and_never_preempts_tracking(void **state)
+{
+    (void)state;
+    allocation_at_capacity(FSW_MAX_CHANNELS); /* the compile-time capacity, the default of tracking.channels */
+}
+
+/* A receiver configured with fewer channels than the build holds: 24 (the GPS + GLONASS receiver of the paper, the
+ * boards' FSW_MAX_CHANNELS), and a single channel. */
+static void test_allocation_uses_only_the_configured_channels(void **state)
+{
+    (void)state;
+    allocation_at_capacity(FSW_MAX_CHANNELS >= 24 ? 24 : FSW_MAX_CHANNELS / 2);
+    allocation_at_capacity(1);
+}
+
+/* Fewer channels configured while channels beyond them are busy (a direct caller; fsw_nav_init clears them): those
+ * are cleared to IDLE at the next update. A value outside 1..FSW_MAX_CHANNELS (which the validator refuses) is
+ * clamped to 0..FSW_MAX_CHANNELS, never indexing past the channels. */
+static void test_channels_beyond_the_configured_count_are_cleared(void **state)
+{
+    (void)state;
+    script_t s;
+    script_init(&s, 1, 1);
+    for (int t = 0; t <= 1; ++t) {
+        for (int p = 1; p <= 10; ++p) {
+            script_add(&s, 1, p, 40.0f + (float)p, t);
+        }
+        script_step(&s, t);
+    }
+    for (int p = 1; p <= 10; ++p) {
+        assert_int_equal(find(&s, 1, p)->state, FSW_CH_TRACKING);
+    }
+    s.cfg.channels = 4;
+    for (int p = 1; p <= 10; ++p) {
+        script_add(&s, 1, p, 40.0f + (float)p, 2);
+    }
+    script_step(&s, 2);
+    int busy = 0;
+    for (int c = 0; c < FSW_MAX_CHANNELS; ++c) {
+        busy += s.ch[c].state != FSW_CH_IDLE;
+        if (c >= 4) {
+            assert_int_equal(s.ch[c].state, FSW_CH_IDLE);
+            assert_int_equal(s.ch_obs[c], -1);
+        }
+    }
+    assert_int_equal(busy, 4);
+    /* the first four kept their locks (channels are not re-sorted) */
+    for (int c = 0; c < 4; ++c) {
+        assert_int_equal(s.ch[c].state, FSW_CH_TRACKING);
+        assert_true(s.ch_obs[c] >= 0);
+    }
+    s.cfg.channels = 0;
+    for (int p = 1; p <= 10; ++p) {
+        script_add(&s, 1, p, 40.0f + (float)p, 3);
+    }
+    script_step(&s, 3);
+    for (int c = 0; c < FSW_MAX_CHANNELS; ++c) {
+        assert_int_equal(s.ch[c].state, FSW_CH_IDLE);
+    }
+    s.cfg.channels = FSW_MAX_CHANNELS + 5;
+    for (int p = 1; p <= FSW_MAX_CHANNELS + 3 && p < FSW_MAX_OBS; ++p) {
+        script_add(&s, 1, p, 40.0f, 4);
+    }
+    script_step(&s, 4);
+    for (int c = 0; c < FSW_MAX_CHANNELS; ++c) {
+        assert_int_equal(s.ch[c].state, FSW_CH_TRACKING);
+    }
 }
 
 int main(void)
@@ -289,6 +374,8 @@ int main(void)
         cmocka_unit_test(test_pseudorange_or_doppler_jump_drops_lock),
         cmocka_unit_test(test_gap_between_epochs_breaks_every_lock),
         cmocka_unit_test(test_allocation_gives_channels_to_strongest_and_never_preempts_tracking),
+        cmocka_unit_test(test_allocation_uses_only_the_configured_channels),
+        cmocka_unit_test(test_channels_beyond_the_configured_count_are_cleared),
     };
     return cmocka_run_group_tests_name("fsw_tracking", tests, NULL, NULL);
 }

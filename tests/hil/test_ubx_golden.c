@@ -2,7 +2,9 @@
  * it) are encoded and decoded, and a 64-bit FNV-1a digest of every frame, status and decoded value is compared
  * with the digest the codecs gave before they were rewritten over field tables (issue 13.3: the bytes must not
  * change). The GPS / GLONASS digests are still those of c288071 after Galileo and BeiDou (issue 16): the RAWX
- * generator's "no such system" is now 5 (3 is Galileo), which gives the old codecs the same digest as 3 did.
+ * generator's "no such system" is now 5 (3 is Galileo), which gives the old codecs the same digest as 3 did. They
+ * also stay those of c288071 after FSW_MAX_CHANNELS went from 24 to 48: the generator draws at most GOLDEN_CHANNELS
+ * (24) channels whatever the build holds; NAV-SAT frames of 25 to 48 have their own digest.
  * The Galileo / BeiDou messages' digests were made when they were written (issue 16); their bytes are checked
  * against the protocol description by the hand-made frames of test_hand_frames_galileo_beidou below. The digests are of wire bytes and IEEE-754 bit patterns, so they are the same on every host byte order;
  * the generator's calls are sequenced one per statement (the order of a call's arguments is the compiler's), and
@@ -329,8 +331,17 @@ static uint64_t digest_time_messages(void)
     return g_h;
 }
 
-/* A core output: a fix somewhere between the ground and 2000 km (often none), channels, a fix group. */
-static void random_output(fsw_nav_output_t *o)
+/* The channels a generated output has at most. A constant of the generator, not the build's FSW_MAX_CHANNELS: the
+ * digests pin the codecs' bytes, and the generator's random stream (how many channels it draws, and so every value
+ * after them) must not move with the capacity. The digests of c288071 were made at FSW_MAX_CHANNELS 24; when the
+ * default went to 48 (issue 16), NAV-PVT, NAV-SAT, SEPNAV-FIX and the four-system digest all moved with the
+ * generator's draw rnd() % (FSW_MAX_CHANNELS + 1), none of them with a codec: with 24 here they are the same again.
+ * Frames of more than 24 channels: digest_nav_sat_many_channels. */
+#define GOLDEN_CHANNELS 24
+
+/* A core output: a fix somewhere between the ground and 2000 km (often none), up to max_channels channels, a fix
+ * group. */
+static void random_output_n(fsw_nav_output_t *o, int max_channels)
 {
     int i, k;
     const double r = 6.36e6 + uni(0.0, 2.0e6), lat = uni(-1.57, 1.57), lon = uni(-3.14, 3.14);
@@ -357,7 +368,7 @@ static void random_output(fsw_nav_output_t *o)
         o->limited_feasible[k] = (int)(rnd() & 1u);
         o->full_feasible[k] = (int)(rnd() & 1u);
     }
-    o->num_channels = (int)(rnd() % (FSW_MAX_CHANNELS + 1u));
+    o->num_channels = (int)(rnd() % ((unsigned)max_channels + 1u));
     for (i = 0; i < o->num_channels; ++i) {
         o->channels[i].system = (int8_t)(rnd() % 3u);
         o->channels[i].prn = (int16_t)(rnd() % 33u);
@@ -377,6 +388,11 @@ static void random_output(fsw_nav_output_t *o)
         }
         o->sats[i].pr_m = val(1.9e7, 2.8e7);
     }
+}
+
+static void random_output(fsw_nav_output_t *o)
+{
+    random_output_n(o, GOLDEN_CHANNELS);
 }
 
 static uint64_t digest_nav_pvt(void)
@@ -408,42 +424,51 @@ static uint64_t digest_nav_pvt(void)
     return g_h;
 }
 
+/* NAV-SAT of one output: the direct encoder's frame, then from_output + encode + decode, every decoded field.
+ * Returns the satellites decoded (-1: none). */
+static int mix_nav_sat(const fsw_nav_output_t *o, fsw_gps_time_t t)
+{
+    static fsw_ubx_nav_sat_t m, d;
+    size_t n = 0, n2 = 0;
+    fsw_ubx_status_t st;
+    int i;
+    st = fsw_ubx_nav_sat_encode_output(o, t, g_out, sizeof g_out, &n);
+    mix_i(st);
+    mix_bytes(g_out, n);
+    st = fsw_ubx_nav_sat_from_output(o, t, &m);
+    mix_i(st);
+    if (st != FSW_UBX_OK) {
+        return -1;
+    }
+    mix_i(fsw_ubx_nav_sat_encode(&m, g_out, sizeof g_out, &n2));
+    mix_bytes(g_out, n2);
+    memset(&d, 0, sizeof d);
+    mix_i(fsw_ubx_nav_sat_decode(g_out + 6, (uint16_t)(n2 - 8u), &d));
+    mix_i(d.num_svs);
+    mix_i(d.skipped);
+    for (i = 0; i < d.num_svs; ++i) {
+        mix_i(d.sv[i].gnss_id);
+        mix_i(d.sv[i].sv_id);
+        mix_i(d.sv[i].cno);
+        mix_i(d.sv[i].elev_deg);
+        mix_i(d.sv[i].azim_deg);
+        mix_i(d.sv[i].pr_res_dm);
+        mix_i((long)d.sv[i].flags);
+    }
+    return d.num_svs;
+}
+
 static uint64_t digest_nav_sat(void)
 {
-    int s, i;
+    int s;
     start(6u);
     for (s = 0; s < SAMPLES; ++s) {
         fsw_nav_output_t o;
-        fsw_ubx_nav_sat_t m, d;
         fsw_gps_time_t t;
-        size_t n = 0, n2 = 0;
-        fsw_ubx_status_t st;
         random_output(&o);
         t.week = (int32_t)(rnd() % 4000u);
         t.tow_s = val(0.0, 604800.0);
-        st = fsw_ubx_nav_sat_encode_output(&o, t, g_out, sizeof g_out, &n);
-        mix_i(st);
-        mix_bytes(g_out, n);
-        st = fsw_ubx_nav_sat_from_output(&o, t, &m);
-        mix_i(st);
-        if (st == FSW_UBX_OK) {
-            uint8_t again[512];
-            mix_i(fsw_ubx_nav_sat_encode(&m, again, sizeof again, &n2));
-            mix_bytes(again, n2);
-            memset(&d, 0, sizeof d);
-            mix_i(fsw_ubx_nav_sat_decode(again + 6, (uint16_t)(n2 - 8u), &d));
-            mix_i(d.num_svs);
-            mix_i(d.skipped);
-            for (i = 0; i < d.num_svs; ++i) {
-                mix_i(d.sv[i].gnss_id);
-                mix_i(d.sv[i].sv_id);
-                mix_i(d.sv[i].cno);
-                mix_i(d.sv[i].elev_deg);
-                mix_i(d.sv[i].azim_deg);
-                mix_i(d.sv[i].pr_res_dm);
-                mix_i((long)d.sv[i].flags);
-            }
-        }
+        (void)mix_nav_sat(&o, t);
     }
     return g_h;
 }
@@ -705,6 +730,46 @@ static uint64_t digest_four_systems(void)
     return g_h;
 }
 
+/* NAV-SAT of more channels than the generator above draws: 25 to 48 channels of the four systems (and of none or
+ * an unknown one), the receiver of the default build since issue 16 (FSW_MAX_CHANNELS 48), so the block loop runs
+ * past 24 and the payload reaches 8 + 12 x 48 = 584 bytes. Its digest was made when the default went to 48; the
+ * frame's layout at 48 channels is checked by hand in test_ubx_msgs.c (test_nav_sat_of_48_channels). Left out of a
+ * build with fewer channels (the boards' 24), whose NAV-SAT cannot hold them. */
+#define GOLDEN_MANY_CHANNELS 48
+#if FSW_MAX_CHANNELS >= GOLDEN_MANY_CHANNELS
+static int g_frames_beyond_24; /* decoded frames of more than GOLDEN_CHANNELS satellites: the case is exercised */
+
+static uint64_t digest_nav_sat_many_channels(void)
+{
+    int s, i;
+    start(12u);
+    g_frames_beyond_24 = 0;
+    for (s = 0; s < SAMPLES; ++s) {
+        fsw_nav_output_t o;
+        fsw_gps_time_t t;
+        random_output_n(&o, GOLDEN_MANY_CHANNELS);
+        o.num_channels = GOLDEN_CHANNELS + 1 + (int)(rnd() % (GOLDEN_MANY_CHANNELS - GOLDEN_CHANNELS));
+        for (i = 0; i < o.num_channels; ++i) {
+            o.channels[i].system = (int8_t)(rnd() % 6u);
+            o.channels[i].prn = (int16_t)(rnd() % 64u);
+            o.channels[i].state = (int8_t)(rnd() % 4u);
+            o.channels[i].cn0_dbhz = (float)val(0.0, 60.0);
+        }
+        for (i = 0; i < o.num_used; ++i) {
+            const int c = (int)(rnd() % (unsigned)o.num_channels);
+            o.used_system[i] = o.channels[c].system;
+            o.used_prn[i] = o.channels[c].prn;
+            o.sats[i].system = o.channels[c].system;
+            o.sats[i].prn = o.channels[c].prn;
+        }
+        t.week = (int32_t)(rnd() % 4000u);
+        t.tow_s = uni(0.0, 604800.0);
+        g_frames_beyond_24 += mix_nav_sat(&o, t) > GOLDEN_CHANNELS;
+    }
+    return g_h;
+}
+#endif
+
 typedef struct golden {
     const char *name;
     uint64_t (*digest)(void);
@@ -724,6 +789,9 @@ static const golden_t k_golden[] = {
     {"MGA-BDS-EPH", digest_bds_eph, 0x3aa2d38ff6b40e31ull},
     {"MGA-GAL-TIMEOFFSET", digest_gal_timeoffset, 0x5a8896e3cd83c039ull},
     {"RXM-RAWX, NAV-SAT, SEPNAV-FIX of four systems", digest_four_systems, 0xa67fc936c36a7b48ull},
+#if FSW_MAX_CHANNELS >= GOLDEN_MANY_CHANNELS
+    {"NAV-SAT of 25 to 48 channels", digest_nav_sat_many_channels, 0x4977bfd7ca308589ull},
+#endif
 };
 
 #ifdef GOLDEN_PRINT
@@ -750,6 +818,11 @@ static void test_bytes_unchanged(void **state)
         }
     }
     assert_int_equal(bad, 0);
+#if FSW_MAX_CHANNELS >= GOLDEN_MANY_CHANNELS
+    print_message("NAV-SAT: %d of %d frames with more than %d satellites\n", g_frames_beyond_24, SAMPLES,
+                  GOLDEN_CHANNELS);
+    assert_true(g_frames_beyond_24 > SAMPLES / 4);
+#endif
 }
 
 /* ---- One frame of each Galileo / BeiDou message written out by hand from the u-blox tables (UBX-18010854 R04:

@@ -732,7 +732,8 @@ static void test_nav_sat_residuals_and_gsv(void **state)
     fsw_nav_output_t o = make_output();
     fsw_gps_time_t t = {2345, 345678.25};
     static fsw_ubx_nav_sat_t m, d;
-    static uint8_t out2[512];
+    /* encode_output needs room for a block per channel (FSW_MAX_CHANNELS, 48: 592 bytes): exactly that much */
+    static uint8_t out2[FSW_UBX_OVERHEAD + FSW_UBX_NAV_SAT_HEADER + FSW_UBX_NAV_SAT_BLOCK * FSW_MAX_CHANNELS];
     fsw_nmea_gsv_t g;
     size_t n, n2;
     int i;
@@ -819,6 +820,54 @@ static void test_nav_sat_residuals_and_gsv(void **state)
     assert_int_equal(g.n, 0);
 }
 
+#if FSW_MAX_CHANNELS >= 48
+/* 48 tracking channels of the four systems (the default build since issue 16), no fix: one NAV-SAT frame of 48 blocks,
+ * checked byte by byte against the u-blox protocol description of UBX-NAV-SAT (payload 8 + 12 numSvs bytes, the
+ * length little-endian) and decoded back. */
+static void test_nav_sat_of_48_channels(void **state)
+{
+    static const int sys[4] = {FSW_SYS_GPS, FSW_SYS_GLONASS, FSW_SYS_GALILEO, FSW_SYS_BEIDOU};
+    static const uint8_t gnss[4] = {0u, 6u, 2u, 3u}; /* gnssId of GPS, GLONASS, Galileo, BeiDou */
+    fsw_nav_output_t o;
+    fsw_gps_time_t t = {2345, 345678.25};
+    static fsw_ubx_nav_sat_t d;
+    static uint8_t frame[8 + 8 + 12 * 48];
+    size_t n = 0;
+    int c;
+    (void)state;
+    memset(&o, 0, sizeof o);
+    o.status = FSW_E_TOO_FEW_SATS;
+    o.num_channels = 48;
+    for (c = 0; c < 48; ++c) {
+        set_channel(&o, c, sys[c % 4], 1 + c / 4, FSW_CH_TRACKING, 30.0f + (float)(c % 20));
+    }
+    assert_int_equal(fsw_ubx_nav_sat_encode_output(&o, t, frame, sizeof frame, &n), FSW_UBX_OK);
+    assert_int_equal(n, 592);
+    assert_int_equal(frame[0], 0xB5);
+    assert_int_equal(frame[1], 0x62);
+    assert_int_equal(frame[2], 0x01); /* class NAV */
+    assert_int_equal(frame[3], 0x35); /* id SAT */
+    assert_int_equal(frame[4], 0x48); /* length 584 = 0x0248, little-endian */
+    assert_int_equal(frame[5], 0x02);
+    assert_int_equal(frame[6 + 4], 1);  /* version */
+    assert_int_equal(frame[6 + 5], 48); /* numSvs */
+    for (c = 0; c < 48; ++c) {
+        const uint8_t *b = frame + 6 + 8 + 12 * c;
+        assert_int_equal(b[0], gnss[c % 4]);
+        assert_int_equal(b[1], 1 + c / 4);
+        assert_int_equal(b[2], 30 + c % 20);
+        assert_int_equal(b[8] & 7u, 4u); /* qualityInd 4: code locked */
+    }
+    assert_int_equal(fsw_ubx_nav_sat_decode(frame + 6, 584u, &d), FSW_UBX_OK);
+    assert_int_equal(d.num_svs, 48);
+    assert_int_equal(d.skipped, 0);
+    assert_int_equal(d.sv[47].gnss_id, 3u);
+    assert_int_equal(d.sv[47].sv_id, 12u);
+    /* one byte short of a block per channel: refused, nothing written past the buffer */
+    assert_int_equal(fsw_ubx_nav_sat_encode_output(&o, t, frame, sizeof frame - 1u, &n), FSW_UBX_E_SPACE);
+}
+#endif
+
 static void test_status_strings(void **state)
 {
     int s;
@@ -847,6 +896,9 @@ int main(void)
         cmocka_unit_test(test_sepnav_fix_round_trip),
         cmocka_unit_test(test_nav_sat_round_trip),
         cmocka_unit_test(test_nav_sat_residuals_and_gsv),
+#if FSW_MAX_CHANNELS >= 48
+        cmocka_unit_test(test_nav_sat_of_48_channels),
+#endif
         cmocka_unit_test(test_status_strings),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -30,7 +30,8 @@ static void test_config_good_file_sets_fields(void **state)
     fsw_nav_config_default(&cfg);
     char err[256] = "";
     const char *p = write_file("# thresholds\nhot_s = 20\n  cold_s=200   # comment\n\nacq_epochs = 3\ngdop_max = 20.5\n"
-                                 "iono_enable = 2\niono_alpha1 = -7.451e-09\ntropo_model = 1\nelev_mask_rad = 0.1745\n");
+                                 "iono_enable = 2\niono_alpha1 = -7.451e-09\ntropo_model = 1\nelev_mask_rad = 0.1745\n"
+                                 "channels = 12\n");
     assert_int_equal(fsw_node_config_load(p, &cfg, err, sizeof err), 0);
     assert_true(cfg.mode_threshold_s[0] == 20.0);
     assert_true(cfg.mode_threshold_s[1] == 90.0);
@@ -41,6 +42,7 @@ static void test_config_good_file_sets_fields(void **state)
     assert_true(cfg.lsq.iono_alpha[1] == -7.451e-09);
     assert_int_equal(cfg.lsq.tropo_model, 1);
     assert_true(cfg.elev_mask_rad == 0.1745);
+    assert_int_equal(cfg.tracking.channels, 12);
     fsw_nav_state_t st;
     assert_int_equal(fsw_nav_init(&st, &cfg), FSW_OK);
 }
@@ -74,6 +76,15 @@ static void test_config_errors_name_line_key_and_value(void **state)
                  ":1: key 'elev_mask_rad': value 1.5707963267948966 outside [0, 1.5625]");
     expect_error("tol_m = 0\n", ":1: key 'tol_m': value 0 outside (0, 1e+06]");
     expect_error("time_confirm_epochs = 1\n", ":1: key 'time_confirm_epochs': value 1 outside [2, 255]");
+    {
+        char text[64], needle[96];
+        snprintf(needle, sizeof needle, ":1: key 'channels': value 0 outside [1, %d]", FSW_MAX_CHANNELS);
+        expect_error("channels = 0\n", needle);
+        snprintf(text, sizeof text, "channels = %d\n", FSW_MAX_CHANNELS + 1);
+        snprintf(needle, sizeof needle, ":1: key 'channels': value %d outside [1, %d]", FSW_MAX_CHANNELS + 1,
+                 FSW_MAX_CHANNELS);
+        expect_error(text, needle);
+    }
     /* rules between fields name both keys and the line that broke them */
     expect_error("hot_s = 30\ntrk_cn0_dbhz = 35\n",
                  ":2: key 'trk_cn0_dbhz': value 35 must be <= acq_cn0_dbhz (33)");

@@ -11,7 +11,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 rc=0
 
-echo "### fsw budget (limits: text <= 32768 B, state <= 16384 B with the four systems (8192 B with FSW_KEP_EPH_SLOTS=0), stack <= 2048 B on Cortex-M7 -Os; epoch <= 300000 Ir)"
+# The state budget: 17 KiB for the default build (four systems, 48 channels: 17,240 B, issue 16), 8 KiB for the
+# GPS + GLONASS configuration FSW_MAX_CHANNELS=24;FSW_KEP_EPH_SLOTS=0;FSW_MAX_OFFSET_UNKNOWNS=1 (8,024 B).
+echo "### fsw budget (limits: text <= 32768 B, state <= 17408 B with the four systems and 48 channels (8192 B with FSW_MAX_CHANNELS=24;FSW_KEP_EPH_SLOTS=0), stack <= 2048 B on Cortex-M7 -Os; epoch <= 300000 Ir)"
 printf '%-11s %12s %12s %10s %12s %12s\n' target lib_text probe_text state stack_module stack_libm
 for t in cortex-m7 cortex-m4f; do
   d="$build/cross/$t"
@@ -27,7 +29,7 @@ for t in cortex-m7 cortex-m4f; do
   printf '%-11s %12s %12s %10s %12s %12s\n' "$t" "$lib_text" "$probe_text" "$state" "$stack" "$libm"
   if [ "$t" = cortex-m7 ]; then
     [ "$lib_text" -le 32768 ] || { echo "  over budget: text"; rc=1; }
-    [ "$state" -le 16384 ] || { echo "  over budget: state"; rc=1; }
+    [ "$state" -le 17408 ] || { echo "  over budget: state"; rc=1; }
     [ $((stack + libm)) -le 2048 ] || { echo "  over budget: stack"; rc=1; }
   fi
 done

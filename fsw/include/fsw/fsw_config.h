@@ -13,7 +13,11 @@
 
 /* ---- capacities ---- */
 #ifndef FSW_MAX_CHANNELS
-#define FSW_MAX_CHANNELS 24 /* receiver channels (one satellite each) */
+/* receiver channels (one satellite each), the most the setting `channels` (tracking.channels) may use. 48 since
+ * issue 16: with GPS, GLONASS, Galileo and BeiDou a 200 km orbit sees 24.6 satellites per epoch on average and up to
+ * 41, so 24 would make the four-system answer a 24-channel receiver's. 40 B of state each (48: 1,920 B). The
+ * emulated boards and board-m7 keep 24 (their GPS + GLONASS image, docs/hil.md). */
+#define FSW_MAX_CHANNELS 48
 #endif
 #ifndef FSW_MAX_GPS_SATS
 #define FSW_MAX_GPS_SATS 32 /* GPS PRNs 1..FSW_MAX_GPS_SATS are known */
@@ -36,7 +40,8 @@
 #ifndef FSW_KEP_EPH_SLOTS
 /* stored Galileo and BeiDou ephemerides, one shared pool (one per satellite; when full a new satellite's replaces
  * the one with the oldest toe). 136 B each. 0 leaves the two systems out of the state (and every Galileo / BeiDou
- * ephemeris is refused, FSW_REJ_EPH_RANGE): the GPS + GLONASS state, 8,016 B on Cortex-M7. */
+ * ephemeris is refused, FSW_REJ_EPH_RANGE): with FSW_MAX_CHANNELS 24 and FSW_MAX_OFFSET_UNKNOWNS 1 too (the boards)
+ * the GPS + GLONASS state, 8,024 B on Cortex-M7 (8,984 B with 48 channels; 17,240 B at the defaults). */
 #define FSW_KEP_EPH_SLOTS 64
 #endif
 #ifndef FSW_MAX_OFFSET_UNKNOWNS
@@ -74,6 +79,9 @@
 #endif
 #ifndef FSW_DEFAULT_LOSE_EPOCHS
 #define FSW_DEFAULT_LOSE_EPOCHS 1 /* consecutive epochs below the tracking threshold before LOST */
+#endif
+#ifndef FSW_DEFAULT_CHANNELS
+#define FSW_DEFAULT_CHANNELS FSW_MAX_CHANNELS /* channels allocated (setting `channels`, 1..FSW_MAX_CHANNELS) */
 #endif
 #ifndef FSW_DEFAULT_MAX_GAP_S
 #define FSW_DEFAULT_MAX_GAP_S 10.0 /* a longer gap between epochs breaks every lock */

@@ -39,6 +39,8 @@ typedef struct fsw_tracking_config {
     double trk_cn0_dbhz;          /* TRACKING -> LOST after lose_epochs epochs below this */
     int acq_epochs;
     int lose_epochs;
+    int channels;                 /* channels the receiver allocates, 1..FSW_MAX_CHANNELS (fsw_nav_config_check):
+                                     only ch[0 .. channels-1] take signals, the rest stay IDLE */
     double max_gap_s;             /* a longer gap between epochs drops every lock */
     double pr_jump_m;             /* |dP - rate * dt| above this drops lock */
     double max_doppler_rate_hz_s; /* |dD| above rate * dt + doppler_jump_hz drops lock */
@@ -46,7 +48,8 @@ typedef struct fsw_tracking_config {
 } fsw_tracking_config_t;
 
 /* Advances every channel by one epoch at receiver time now, dt_s after the previous epoch (0 on the first).
- * obs[i] is used only where valid[i] is non-zero. ch_obs[c] receives the index of channel c's observation this
+ * Only the first cfg->channels channels (taken as 0..FSW_MAX_CHANNELS: a value outside is clamped) are used; the
+ * ones beyond are cleared to IDLE with ch_obs -1. obs[i] is used only where valid[i] is non-zero. ch_obs[c] receives the index of channel c's observation this
  * epoch, or -1. Continuity rejections are added to rejected[FSW_REJ_OBS_CONTINUITY]. */
 void fsw_tracking_update(fsw_channel_t ch[FSW_MAX_CHANNELS], const fsw_tracking_config_t *cfg, fsw_gps_time_t now,
                          double dt_s, const fsw_obs_t *obs, const uint8_t *valid, int n_obs,

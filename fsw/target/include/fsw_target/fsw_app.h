@@ -30,7 +30,8 @@ extern "C" {
 #define FSW_APP_DEFAULT_LEAP_S 18
 #endif
 #define FSW_APP_RX_CAP (FSW_UBX_RAWX_HEADER + FSW_UBX_RAWX_BLOCK * FSW_APP_MAX_MEAS)
-/* one output message at a time: NAV-SAT 8 + 8 + 12 x FSW_MAX_CHANNELS (304), NAV-PVT 100, SEPNAV-FIX <= 72, NMEA 82 */
+/* one output message at a time: NAV-SAT 8 + 8 + 12 x FSW_MAX_CHANNELS (592 at the default 48, 304 on the boards' 24),
+ * NAV-PVT 100, SEPNAV-FIX <= 72, NMEA 82 */
 #define FSW_APP_TX_CAP (FSW_UBX_OVERHEAD + FSW_UBX_NAV_SAT_HEADER + FSW_UBX_NAV_SAT_BLOCK * FSW_MAX_CHANNELS)
 /* The answer to a RAWX is written into the buffer that held the RAWX (dead once decoded into the epoch): one
  * buffer, the larger of the two. */
