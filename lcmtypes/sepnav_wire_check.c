@@ -6,7 +6,7 @@
 
 #define FINGERPRINT 8u
 #define GNSS_MEAS_HEADER (8u + 4u + 8u + 2u + 8u)   /* utime, trial, epoch, week, tow_s; then num_obs */
-#define GNSS_OBS_SIZE (1u + 2u + 8u + 8u + 4u)      /* system, prn, pseudorange_m, doppler_hz, cn0_dbhz */
+#define GNSS_OBS_SIZE (1u + 2u + 8u + 8u + 4u + 1u) /* system, prn, pseudorange_m, doppler_hz, cn0_dbhz, signal */
 #define TRIAL_HEADER (8u + 4u + 1u)                 /* utime, trial, event; then scenario */
 #define TRIAL_MIDDLE (8u + 8u)                      /* seed, num_epochs; then num_params */
 

@@ -16,6 +16,7 @@ int fsw_lcm_to_epoch(const sepnav_gnss_measurements_t *m, fsw_epoch_t *e, int *d
     e->num_obs = (int16_t)n;
     for (int i = 0; i < n; ++i) {
         e->obs[i].system = m->obs[i].system;
+        e->obs[i].signal = m->obs[i].signal;
         e->obs[i].prn = m->obs[i].prn;
         e->obs[i].pseudorange_m = m->obs[i].pseudorange_m;
         e->obs[i].doppler_hz = m->obs[i].doppler_hz;

@@ -29,7 +29,7 @@
     X(use_gps, use_gps, INT, 0, 1, CLOSED, "", "1: GPS observations used; 0: rejected (FSW_REJ_OBS_SYSTEM)") \
     X(use_glonass, use_glonass, INT, 0, 1, CLOSED, "", "1: GLONASS observations used; 0: rejected") \
     X(use_galileo, use_galileo, INT, 0, 1, CLOSED, "", "1: Galileo (E1) observations used; 0: rejected") \
-    X(use_beidou, use_beidou, INT, 0, 1, CLOSED, "", "1: BeiDou (B1I) observations used; 0: rejected") \
+    X(use_beidou, use_beidou, INT, 0, 1, CLOSED, "", "1: BeiDou (B1I or B1C) observations used; 0: rejected") \
     X(acq_cn0_dbhz, tracking.acq_cn0_dbhz, DOUBLE, 0.0, 100.0, CLOSED, "dB-Hz", \
       "C/N0 at or above which a signal is acquired (ACQUIRING -> TRACKING)") \
     X(trk_cn0_dbhz, tracking.trk_cn0_dbhz, DOUBLE, 0.0, 100.0, CLOSED, "dB-Hz", \

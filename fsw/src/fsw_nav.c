@@ -96,7 +96,9 @@ FSW_NOINLINE static fsw_status_t make_lsq_sat(const fsw_nav_state_t *st, const f
         /* The satellite clock against GPS time: against its system's time plus that time's broadcast offset from
          * GPS time (GGTO, BDT-GPST: satellite - GPS = (satellite - system) + (system - GPS)). */
         ss.clock_s += fsw_system_time_offset(st, k->system, t0);
-        const double f = (k->system == FSW_SYS_GALILEO) ? FSW_GAL_E1_HZ : FSW_BDS_B1I_HZ;
+        const double f = (k->system == FSW_SYS_GALILEO)  ? FSW_GAL_E1_HZ
+                         : (k->signal == FSW_SIG_B1C) ? FSW_BDS_B1C_HZ
+                                                      : FSW_BDS_B1I_HZ;
         lambda = FSW_C_M_S / f;
         iono_scale = (float)((FSW_GPS_L1_HZ / f) * (FSW_GPS_L1_HZ / f));
     } else {

@@ -10,6 +10,10 @@ static fsw_reject_t obs_fault(const fsw_nav_state_t *st, const fsw_obs_t *o)
         !(o->system == FSW_SYS_GALILEO && c->use_galileo) && !(o->system == FSW_SYS_BEIDOU && c->use_beidou)) {
         return FSW_REJ_OBS_SYSTEM;
     }
+    /* B1C is BeiDou's only second signal here (fsw_signal_t). */
+    if (o->signal != FSW_SIG_PRIMARY && !(o->signal == FSW_SIG_B1C && o->system == FSW_SYS_BEIDOU)) {
+        return FSW_REJ_OBS_SYSTEM;
+    }
     const int max_prn = (o->system == FSW_SYS_GPS)       ? FSW_MAX_GPS_SATS
                         : (o->system == FSW_SYS_GLONASS) ? FSW_MAX_GLO_SATS
                         : (o->system == FSW_SYS_GALILEO) ? FSW_MAX_GAL_SATS

@@ -8,11 +8,11 @@
  * most 0.25 %, i.e. ~25 m over a second at 10 km/s, far inside the pseudorange jump tolerance. */
 #define LAMBDA_GPS_M (FSW_C_M_S / FSW_GPS_L1_HZ)
 #define LAMBDA_GLO_M (FSW_C_M_S / FSW_GLO_L1_BASE_HZ)
-#define LAMBDA_BDS_M (FSW_C_M_S / FSW_BDS_B1I_HZ) /* Galileo E1 is GPS L1's carrier */
+#define LAMBDA_BDS_M (FSW_C_M_S / FSW_BDS_B1I_HZ) /* Galileo E1 and BeiDou B1C are on GPS L1's carrier */
 
 static void channel_clear(fsw_channel_t *c)
 {
-    fsw_channel_t z = {0.0, 0.0, 0, 0.0f, 0.0f, 0, 0, FSW_CH_IDLE, 0, 0, 0};
+    fsw_channel_t z = {0.0, 0.0, 0, 0.0f, 0.0f, 0, 0, 0, FSW_CH_IDLE, 0, 0, 0};
     *c = z;
 }
 
@@ -47,9 +47,9 @@ static int continuity_broken(const fsw_channel_t *c, const fsw_obs_t *o, const f
     if (!c->has_last || dt <= 0.0) {
         return 0;
     }
-    const double lambda = (c->system == FSW_SYS_GLONASS)  ? LAMBDA_GLO_M
-                          : (c->system == FSW_SYS_BEIDOU) ? LAMBDA_BDS_M
-                                                          : LAMBDA_GPS_M;
+    const double lambda = (c->system == FSW_SYS_GLONASS)                             ? LAMBDA_GLO_M
+                          : (c->system == FSW_SYS_BEIDOU && c->signal != FSW_SIG_B1C) ? LAMBDA_BDS_M
+                                                                                     : LAMBDA_GPS_M;
     const double d_prev = (double)c->last_doppler_hz;
     const double predicted = -lambda * 0.5 * (d_prev + o->doppler_hz) * dt;
     if (fsw_fabs((o->pseudorange_m - c->last_pr_m) - predicted) > cfg->pr_jump_m) {
@@ -130,7 +130,8 @@ void fsw_tracking_update(fsw_channel_t ch[FSW_MAX_CHANNELS], const fsw_tracking_
         }
         int found = -1;
         for (int i = 0; i < n_obs; ++i) {
-            if (valid[i] && !taken[i] && obs[i].system == k->system && obs[i].prn == k->prn) {
+            if (valid[i] && !taken[i] && obs[i].system == k->system && obs[i].prn == k->prn &&
+                obs[i].signal == k->signal) {
                 found = i;
                 break;
             }
@@ -200,6 +201,7 @@ void fsw_tracking_update(fsw_channel_t ch[FSW_MAX_CHANNELS], const fsw_tracking_
         fsw_channel_t *k = &ch[slot];
         channel_clear(k);
         k->system = obs[best].system;
+        k->signal = obs[best].signal;
         k->prn = obs[best].prn;
         count_above(k, &obs[best], cfg, now);
         remember(k, &obs[best]);

@@ -31,6 +31,7 @@ struct Options {
     std::string out_dir;
     std::string fsw_config;
     std::string systems = "all";
+    std::string beidou_signal = "b1i";
     double default_cn0 = 45.0;
     double timeout_s = 2.0;
     double elev_mask_deg = -1.0;
@@ -73,6 +74,7 @@ void run(const Options& o)
             }
         }
     }
+    ro.beidou_signal = o.beidou_signal == "b1c" ? BeidouSignal::B1C : BeidouSignal::B1I;
     if (!o.ref_ecef.empty() && !o.ref_traj.empty()) throw UsageError("replay: give --ref-ecef or --ref-traj, not both");
     if (!o.ref_ecef.empty()) {
         const Eigen::Vector3d p(o.ref_ecef[0], o.ref_ecef[1], o.ref_ecef[2]);
@@ -176,6 +178,7 @@ void run(const Options& o)
         {"time_offsets_published", s.time_offsets_published},
         {"time_offsets_stale", s.time_offsets_stale},
         {"systems", o.systems},
+        {"beidou_signal", o.beidou_signal},
         {"ephemerides_published", s.ephemerides_published},
         {"scored", s.scored},
         {"errors", error_stats_json(s.errors)},
@@ -254,6 +257,9 @@ void setup(CLI::App& parent)
     sub->add_option("--lcm", o->lcm_url, "LCM URL: memq:// (default, fsw in-process) or udpm://... (inside tools/netns_run)");
     sub->add_option("--out", o->out_dir, "write DIR/replay.csv and DIR/summary.json");
     sub->add_option("--fsw-config", o->fsw_config, "fsw configuration file (fsw_node --config format), applied last");
+    sub->add_option("--beidou-signal", o->beidou_signal,
+                    "BeiDou observations read from the file: b1i (C2I, or C1I in 3.02) or b1c (C1P, C1X, C1D)")
+        ->check(CLI::IsMember({"b1i", "b1c"}));
     sub->add_option("--systems", o->systems,
                     "systems to replay: all (default) or any of gps, glonass, galileo, beidou joined by '+'");
     sub->add_option("--default-cn0", o->default_cn0, "C/N0 in dB-Hz for observations without S1 or SSI (default 45)")

@@ -20,6 +20,7 @@
 #include "lcmtypes/sepnav/trial_t.hpp"
 #include "lcmtypes/sepnav_channels.h"
 #include "rinex/rinex_writer.hpp"
+#include "sil/lcm_decode.hpp"
 #include "sil/lcm_messages.hpp"
 
 namespace sepnav::app {
@@ -49,7 +50,7 @@ void run(const Options& o)
     std::map<int, std::map<int, SystemTimeOffset>> offsets;
     int current_trial = -1;
     int trial = o.trial;
-    bool have_first = false, any_glonass = false, any_gps = false, any_galileo = false, any_beidou = false;
+    bool have_first = false, any_glonass = false, any_gps = false, any_galileo = false, any_beidou = false, any_b1i = false, any_b1c = false;
     GpsTime first;
     long undecodable = 0;
     {
@@ -104,6 +105,11 @@ void run(const Options& o)
             } else if (ev->channel == SEPNAV_CH_GNSS_MEAS) {
                 gnss_measurements_t m{};
                 if (!decode(ev, m)) {
+                    if (is_measurements_before_signal(ev->data, static_cast<std::size_t>(ev->datalen)))
+                        throw UsageError("sil2rinex: '" + o.log + "' was written before gnss_obs_t had its signal " +
+                                         "field (its " + SEPNAV_CH_GNSS_MEAS + " messages carry the older " +
+                                         "gnss_measurements_t fingerprint 0x32b48d5009403c5a; docs/icd.md, " +
+                                         "\"Old logs\"): run the trial again with this sepnav");
                     ++undecodable;
                     continue;
                 }
@@ -113,11 +119,14 @@ void run(const Options& o)
                     first = GpsTime{m.week, m.tow_s};
                     have_first = true;
                 }
-                for (const gnss_obs_t& ob : m.obs)
+                for (const gnss_obs_t& ob : m.obs) {
                     (ob.system == gnss_obs_t::SYSTEM_GLONASS   ? any_glonass
                      : ob.system == gnss_obs_t::SYSTEM_GALILEO ? any_galileo
                      : ob.system == gnss_obs_t::SYSTEM_BEIDOU  ? any_beidou
                                                                : any_gps) = true;
+                    if (ob.system == gnss_obs_t::SYSTEM_BEIDOU)
+                        (ob.signal == gnss_obs_t::SIGNAL_B1C ? any_b1c : any_b1i) = true;
+                }
             }
         }
     }
@@ -151,6 +160,10 @@ void run(const Options& o)
     oh.glonass = any_glonass;
     oh.galileo = any_galileo;
     oh.beidou = any_beidou;
+    if (any_b1i && any_b1c)
+        throw UsageError("sil2rinex: '" + o.log + "' has BeiDou observations of both B1I and B1C (trial " +
+                         std::to_string(trial) + "): a RINEX file here carries one BeiDou signal");
+    oh.beidou_b1c = any_b1c;
     rinex::ObsWriter ow(o.obs, oh);
     lcm::LogFile log(o.log, "r");
     long last_epoch = -1, skipped = 0, observations = 0;
@@ -176,6 +189,7 @@ void run(const Options& o)
             s.pseudorange_m = ob.pseudorange_m;
             s.doppler_hz = ob.doppler_hz;
             s.cn0_dbhz = ob.cn0_dbhz;
+            s.signal = ob.signal;
             sats.push_back(s);
         }
         observations += static_cast<long>(sats.size());

@@ -17,6 +17,7 @@ struct Options {
     int epochs = 2880;
     double interval_s = 30.0;
     std::string systems = "gps";
+    std::string beidou_signal = "b1i";
     std::uint64_t seed = 1;
     bool no_noise = false, no_iono = false, no_tropo = false;
     std::string obs, nav;
@@ -33,6 +34,7 @@ void run(const Options& o)
     c.interval_s = o.interval_s;
     // Any of gps, glonass, galileo, beidou joined by '+', or all (the scenario's [gnss] systems spelling).
     c.gps = c.glonass = c.galileo = c.beidou = o.systems == "all";
+    c.beidou_signal = o.beidou_signal == "b1c" ? BeidouSignal::B1C : BeidouSignal::B1I;
     if (o.systems != "all") {
         std::size_t a = 0;
         for (;;) {
@@ -79,6 +81,9 @@ void setup(CLI::App& parent)
     sub->add_option("--tow", o->tow_s, "GPS seconds of week of the first epoch")->check(finite_number())->check(CLI::Range(0.0, 604799.0));
     sub->add_option("--epochs", o->epochs, "number of epochs (default 2880)")->check(CLI::Range(1, 10000000));
     sub->add_option("--interval", o->interval_s, "epoch interval, s (default 30)")->check(finite_number())->check(CLI::Range(0.01, 3600.0));
+    sub->add_option("--beidou-signal", o->beidou_signal,
+                    "BeiDou signal: b1i (C2I, every satellite) or b1c (C1P, BeiDou-3 MEO / IGSO only)")
+        ->check(CLI::IsMember({"b1i", "b1c"}));
     sub->add_option("--systems", o->systems,
                     "gps (default), or any of gps, glonass, galileo, beidou joined by '+', or all");
     sub->add_option("--seed", o->seed, "random seed (clocks, noise)");

@@ -10,6 +10,7 @@
 #include "environment/constants.hpp"
 #include "environment/earth_frames.hpp"
 #include "gnss/kepler_orbit.hpp"
+#include "gnss/signal.hpp"
 #include "gnss/sidereal_time.hpp"
 #include "dynamics/orbit.hpp"
 #include "gnss/visibility.hpp"
@@ -169,7 +170,8 @@ ConeEstimator::ConeEstimator(const TrialConfig& physics, const SilConfig& sil, c
     if (sil.use_beidou) bds_ = make_beidou_constellation(sil);
     for (const Constellation* c : {&gps_, &glo_, &gal_, &bds_})
         for (const SatelliteRecord& s : c->sats)
-            if (s.health == 0 || sil.meas.report_unhealthy) sats_.push_back(&s);
+            if ((s.health == 0 || sil.meas.report_unhealthy) && broadcasts_tracked_signal(s, sil.meas.beidou_signal))
+                sats_.push_back(&s);
 }
 
 int ConeEstimator::epochs(const TrialDraw& draw) const

@@ -46,6 +46,7 @@ inline constexpr double kRadToDeg = 180.0 / kPi;
 inline constexpr double kGpsL1Hz = 1575.42e6;
 inline constexpr double kGalE1Hz = 1575.42e6;
 inline constexpr double kBdsB1IHz = 1561.098e6;
+inline constexpr double kBdsB1CHz = 1575.42e6;  // BDS-SIS-ICD-B1C 1.0: GPS L1's carrier
 inline constexpr double kGloL1BaseHz = 1602.0e6;
 inline constexpr double kGloL1StepHz = 0.5625e6;
 inline constexpr double kSecondsPerWeek = 604800.0;

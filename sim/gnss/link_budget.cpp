@@ -27,6 +27,8 @@ void validate(const LinkBudgetConfig& c)
     in(c.glonass_min_power_dbw, -200.0, -100.0, "glonass_min_power_dbw");
     in(c.galileo_min_power_dbw, -200.0, -100.0, "galileo_min_power_dbw");
     in(c.beidou_min_power_dbw, -200.0, -100.0, "beidou_min_power_dbw");
+    in(c.beidou_b1c_meo_min_power_dbw, -200.0, -100.0, "beidou_b1c_meo_min_power_dbw");
+    in(c.beidou_b1c_igso_min_power_dbw, -200.0, -100.0, "beidou_b1c_igso_min_power_dbw");
     in(c.galileo_orbit_radius_m, 1e7, 5e7, "galileo_orbit_radius_m");
     in(c.beidou_meo_radius_m, 1e7, 5e7, "beidou_meo_radius_m");
     in(c.beidou_geo_radius_m, 1e7, 5e7, "beidou_geo_radius_m");
@@ -38,7 +40,7 @@ void validate(const LinkBudgetConfig& c)
 }
 
 double carrier_to_noise_dbhz(GnssSystem system, double range_m, double gain_dbic, const LinkBudgetConfig& c,
-                             bool high_orbit)
+                             bool high_orbit, int signal)
 {
     if (!(range_m > 0.0 && std::isfinite(range_m)))
         throw GnssInputError("link budget: range " + std::to_string(range_m) + " m is not positive");
@@ -54,7 +56,9 @@ double carrier_to_noise_dbhz(GnssSystem system, double range_m, double gain_dbic
         radius = c.galileo_orbit_radius_m;
         break;
     case GnssSystem::Beidou:
-        p_min = c.beidou_min_power_dbw;
+        p_min = signal != kSignalB1C ? c.beidou_min_power_dbw
+                : high_orbit ? c.beidou_b1c_igso_min_power_dbw
+                             : c.beidou_b1c_meo_min_power_dbw;
         radius = high_orbit ? c.beidou_geo_radius_m : c.beidou_meo_radius_m;
         break;
     }

@@ -43,13 +43,13 @@ constexpr double kLimbGateSlackM = 2000.0;
 
 }  // namespace
 
-double carrier_frequency_hz(GnssSystem system, int k)
+double carrier_frequency_hz(GnssSystem system, int k, int signal)
 {
     switch (system) {
     case GnssSystem::Gps: return constants::kGpsL1Hz;
     case GnssSystem::Glonass: return constants::kGloL1BaseHz + k * constants::kGloL1StepHz;
     case GnssSystem::Galileo: return constants::kGalE1Hz;
-    case GnssSystem::Beidou: return constants::kBdsB1IHz;
+    case GnssSystem::Beidou: return signal == kSignalB1C ? constants::kBdsB1CHz : constants::kBdsB1IHz;
     }
     return constants::kGpsL1Hz;
 }
@@ -98,6 +98,8 @@ MeasurementGenerator::MeasurementGenerator(const EphemerisStore& eph, const Stor
             sat.freq_channel = s.freq_channel;
             sat.health = s.health;
             sat.high_orbit = s.orbit_type != kOrbitMeo;
+            sat.signal = signal_of(s.system, cfg_.beidou_signal);
+            sat.has_signal = broadcasts_tracked_signal(s, cfg_.beidou_signal);
             list.push_back(sat);
         }
         std::sort(list.begin(), list.end(), [](const Sat& a, const Sat& b) { return a.id < b.id; });
@@ -187,13 +189,16 @@ SatelliteTruth MeasurementGenerator::truth_for(Sat& s, SatStateInterpolator* int
     const AntennaGain g = antenna_gain(cfg_.antenna, off);
     t.in_antenna_pattern = g.received;
     t.visible = (t.earth_clear || !cfg_.earth_blockage) && t.in_antenna_pattern;
-    if (!t.visible) return t;  // signal quantities only where a signal arrives
-    t.cn0_dbhz = carrier_to_noise_dbhz(s.system, t.geometric_range_m, g.gain_dbic, cfg_.link, s.high_orbit) +
+    // Signal quantities only where a signal arrives (a satellite without the tracked signal, e.g. a BeiDou GEO for a
+    // B1C receiver, is in view but never reported).
+    if (!t.visible || !s.has_signal) return t;
+    t.cn0_dbhz = carrier_to_noise_dbhz(s.system, t.geometric_range_m, g.gain_dbic, cfg_.link, s.high_orbit,
+                                       s.signal) +
                  s.fading_db;
-    t.pseudorange_sigma_m = code_noise_sigma_m(s.system, std::max(t.cn0_dbhz, 1.0), cfg_.tracking);
+    t.pseudorange_sigma_m = code_noise_sigma_m(s.system, std::max(t.cn0_dbhz, 1.0), cfg_.tracking, s.signal);
     t.doppler_sigma_hz = doppler_noise_sigma_hz(std::max(t.cn0_dbhz, 1.0), cfg_.tracking);
     t.iono_delay_m = ionosphere_delay_m(cfg_.ionosphere, in.r_ecef_m, s_rot, in.t.tow_s,
-                                        carrier_frequency_hz(s.system, s.freq_channel), iono_fraction);
+                                        carrier_frequency_hz(s.system, s.freq_channel, s.signal), iono_fraction);
     t.reported = t.visible && (t.healthy || cfg_.report_unhealthy) && t.cn0_dbhz >= cfg_.cn0_floor_dbhz;
     return t;
 }
@@ -238,7 +243,8 @@ GnssEpoch MeasurementGenerator::measure(const ReceiverInput& in)
             o.system = s.system;
             o.id = s.id;
             o.freq_channel = s.freq_channel;
-            const double f = carrier_frequency_hz(s.system, s.freq_channel);
+            o.signal = s.signal;
+            const double f = carrier_frequency_hz(s.system, s.freq_channel, s.signal);
             o.pseudorange_m = t.geometric_range_m + kSpeedOfLight * (in.clock_bias_s - t.sat_clock_s) + t.iono_delay_m;
             o.doppler_hz = -f / kSpeedOfLight * (t.range_rate_m_s + kSpeedOfLight * (in.clock_drift - t.sat_clock_drift));
             if (cfg_.noise) {

@@ -22,6 +22,7 @@
 #include "gnss/link_budget.hpp"
 #include "gnss/counter_normal.hpp"
 #include "gnss/sat_state_interpolator.hpp"
+#include "gnss/signal.hpp"
 #include "gnss/tracking_noise.hpp"
 
 namespace sepnav {
@@ -48,6 +49,9 @@ struct MeasurementConfig {
     double fading_sigma_db = 0.0;   // log-normal fading, first-order Gauss-Markov in dB; 0 = off
     double fading_tau_s = 10.0;     // its correlation time
     bool report_unhealthy = false;  // unhealthy satellites are not tracked unless set
+    // BeiDou B1I (1561.098 MHz, every BeiDou satellite) or B1C (1575.42 MHz, BeiDou-3 MEO / IGSO only: the others
+    // are never reported): gnss/signal.hpp.
+    BeidouSignal beidou_signal = BeidouSignal::B1I;
     // Satellite truth states: cubic Hermite between ephemeris nodes this far apart (gnss/sat_state_interpolator.hpp,
     // error below 3e-5 m at 20 s), or 0 for a direct ephemeris evaluation at every light-time solution.
     double sat_state_node_step_s = SatStateInterpolator::kDefaultNodeStepS;
@@ -71,6 +75,7 @@ struct GnssObservation {
     double pseudorange_m = 0.0;
     double doppler_hz = 0.0;
     double cn0_dbhz = 0.0;
+    int signal = kSignalPrimary;  // gnss_obs_t SIGNAL_*: the signal the code and Doppler are of
 };
 
 struct SatelliteTruth {
@@ -127,6 +132,8 @@ private:
         int freq_channel = 0;
         int health = 0;
         bool high_orbit = false;    // BeiDou IGSO / GEO (link budget reference range)
+        int signal = kSignalPrimary;  // the tracked signal (gnss/signal.hpp)
+        bool has_signal = true;       // the satellite broadcasts it (B1C: not the GEO or BeiDou-2 satellites)
         double fading_db = 0.0;
         double last_tau_s = 0.075;  // light time of the previous epoch: starts the next iteration near its root
         double last_tau_rate = 0.0; // its rate (range rate / c): extrapolated to the new epoch's first guess
@@ -148,7 +155,7 @@ private:
     GpsTime last_t_;
 };
 
-// Carrier frequency of a signal (GPS L1, or GLONASS L1 channel k).
-double carrier_frequency_hz(GnssSystem system, int freq_channel);
+// Carrier frequency of a system's signal (gnss_obs_t SIGNAL_*; GLONASS L1 on channel k).
+double carrier_frequency_hz(GnssSystem system, int freq_channel, int signal = kSignalPrimary);
 
 }  // namespace sepnav

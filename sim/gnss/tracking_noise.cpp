@@ -21,20 +21,22 @@ void validate(const TrackingNoiseConfig& c)
     in(c.fll_bandwidth_hz, 0.0, 50.0, "fll_bandwidth_hz");
 }
 
-double chip_length_m(GnssSystem system)
+double chip_length_m(GnssSystem system, int signal)
 {
-    // chip rates: GPS L1 C/A and Galileo E1 OS 1.023 Mcps (E1's BOC(1,1) tracks a little better than this BPSK
-    // model says), GLONASS L1OF 0.511 Mcps, BeiDou B1I 2.046 Mcps
-    const double rate = system == GnssSystem::Glonass ? 0.511e6 : system == GnssSystem::Beidou ? 2.046e6 : 1.023e6;
+    // chip rates: GPS L1 C/A, Galileo E1 OS and BeiDou B1C 1.023 Mcps (E1's and B1C's BOC(1,1) track a little better
+    // than this BPSK model says), GLONASS L1OF 0.511 Mcps, BeiDou B1I 2.046 Mcps
+    const double rate = system == GnssSystem::Glonass                     ? 0.511e6
+                        : system == GnssSystem::Beidou && signal != kSignalB1C ? 2.046e6
+                                                                        : 1.023e6;
     return constants::kSpeedOfLight / rate;
 }
 
-double code_noise_sigma_m(GnssSystem system, double cn0_dbhz, const TrackingNoiseConfig& c)
+double code_noise_sigma_m(GnssSystem system, double cn0_dbhz, const TrackingNoiseConfig& c, int signal)
 {
     const double cn0 = std::pow(10.0, cn0_dbhz / 10.0);
     const double d = c.correlator_spacing_chips;
     const double var = c.dll_bandwidth_hz * d / (2.0 * cn0) * (1.0 + 2.0 / (c.integration_time_s * cn0 * (2.0 - d)));
-    return std::sqrt(var) * chip_length_m(system);
+    return std::sqrt(var) * chip_length_m(system, signal);
 }
 
 double doppler_noise_sigma_hz(double cn0_dbhz, const TrackingNoiseConfig& c)

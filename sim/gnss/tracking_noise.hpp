@@ -8,6 +8,7 @@
 #pragma once
 
 #include "gnss/constellation.hpp"
+#include "gnss/signal.hpp"
 
 namespace sepnav {
 
@@ -19,8 +20,9 @@ struct TrackingNoiseConfig {
 };
 
 void validate(const TrackingNoiseConfig& cfg);
-double chip_length_m(GnssSystem system);
-double code_noise_sigma_m(GnssSystem system, double cn0_dbhz, const TrackingNoiseConfig& cfg);
+// signal: gnss_obs_t SIGNAL_* (BeiDou B1C has 1.023 Mcps codes, B1I 2.046 Mcps).
+double chip_length_m(GnssSystem system, int signal = kSignalPrimary);
+double code_noise_sigma_m(GnssSystem system, double cn0_dbhz, const TrackingNoiseConfig& cfg, int signal = kSignalPrimary);
 double doppler_noise_sigma_hz(double cn0_dbhz, const TrackingNoiseConfig& cfg);
 
 }  // namespace sepnav

@@ -304,7 +304,7 @@ gnss_measurements_t corrected(const gnss_measurements_t& m, const EphemerisCache
             const KeplerEphemeris* e = eph.kepler(sys, o.prn);
             if (!e) continue;
             sv = kepler_ephemeris_state(*e, t).pos_m;
-            f = carrier_frequency_hz(sys, 0);
+            f = carrier_frequency_hz(sys, 0, o.signal);
         } else {
             const GlonassEphemeris* e = eph.glonass(o.prn);
             if (!e) continue;
@@ -325,7 +325,7 @@ class RinexSource : public EpochSource, public LockstepObserver {
 public:
     RinexSource(const ReplayOptions& opt, const NavData& nav, ReplaySummary& sum,
                 const std::function<void(const ReplayEpoch&)>& on_epoch)
-        : opt_(opt), nav_(nav), sum_(sum), on_epoch_(on_epoch), obs_(opt.obs_path),
+        : opt_(opt), nav_(nav), sum_(sum), on_epoch_(on_epoch), obs_(opt.obs_path, opt.beidou_signal),
           gps_tracks_(make_tracks<GpsEphemeris>(nav.gps, &gps_id)),
           glo_tracks_(make_tracks<GlonassEphemeris>(nav.glonass, &glo_id)),
           gal_tracks_(make_tracks<KeplerEphemeris>(galileo_sets(nav.galileo), &kep_id)),
@@ -406,6 +406,7 @@ public:
             o.pseudorange_m = s.pseudorange_m;
             o.doppler_hz = s.has_doppler ? s.doppler_hz : 0.0;
             o.cn0_dbhz = static_cast<float>(s.has_cn0 ? s.cn0_dbhz : opt_.default_cn0_dbhz);
+            o.signal = static_cast<int8_t>(s.signal);
             meas_.obs.push_back(o);
         }
         meas_.num_obs = static_cast<int16_t>(meas_.obs.size());

@@ -48,6 +48,7 @@ struct ReplayOptions {
     int max_consecutive_missed = 5;       // the fsw is not answering: the replay fails
     double default_cn0_dbhz = 45.0;       // for observations without S1 / SSI
     bool use_gps = true, use_glonass = true, use_galileo = true, use_beidou = true;
+    BeidouSignal beidou_signal = BeidouSignal::B1I;  // which BeiDou codes of the file are read (B1I or B1C)
     // The Ceres reference solution (sim/sil/reference_fix.hpp: the simulator's propagators, no fsw code) on every
     // Nth epoch, scored like the fsw's fixes; 0 off. With ground_models its pseudoranges are first corrected by the
     // simulator's Klobuchar (header coefficients) and Saastamoinen at the previous reference position.

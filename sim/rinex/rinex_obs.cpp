@@ -17,9 +17,11 @@ bool used_system(char s, bool v2) { return s == 'G' || s == 'R' || (!v2 && (s ==
 // signal and code phase); BeiDou B1I "2I" (3.01, 3.03 and later), which RINEX 3.02 wrote as "1I" (3.03 release
 // notes: "changed the BeiDou B1 observation codes back to the RINEX 3.01 convention"): a 3.02 file's 1I first,
 // and 1I after 2I elsewhere (3.03+ defines no 1I for BeiDou; files rewritten by tools that kept it are read).
-std::vector<std::string> signal_codes(char sys, double version)
+std::vector<std::string> signal_codes(char sys, double version, BeidouSignal beidou)
 {
     if (sys == 'E') return {"1C", "1X"};
+    // BeiDou B1C (3.04 Table 9, band 1): 1P pilot, 1X data + pilot, 1D data.
+    if (sys == 'C' && beidou == BeidouSignal::B1C) return {"1P", "1X", "1D"};
     if (sys == 'C') return version > 3.015 && version < 3.025 ? std::vector<std::string>{"1I", "2I"}
                                                              : std::vector<std::string>{"2I", "1I"};
     return {"1C"};
@@ -27,7 +29,7 @@ std::vector<std::string> signal_codes(char sys, double version)
 
 }  // namespace
 
-ObsReader::ObsReader(const std::string& path) : file_(path) { read_header(); }
+ObsReader::ObsReader(const std::string& path, BeidouSignal beidou) : file_(path), beidou_(beidou) { read_header(); }
 
 void ObsReader::read_header()
 {
@@ -192,7 +194,8 @@ void ObsReader::update_columns()
         c.skipped.assign(types.size(), std::string());
         const bool v2 = sys == ' ';
         // The first type of the preference list that the header declares (RINEX 2: C1, D1, S1).
-        const std::vector<std::string> codes = v2 ? std::vector<std::string>{"1"} : signal_codes(sys, hdr_.version);
+        const std::vector<std::string> codes =
+            v2 ? std::vector<std::string>{"1"} : signal_codes(sys, hdr_.version, beidou_);
         const auto pick = [&](char kind) {
             for (const std::string& code : codes)
                 for (std::size_t i = 0; i < types.size(); ++i)
@@ -392,6 +395,7 @@ bool ObsReader::read_epoch_v2(ObsEpoch& ep)
             SatObservation so;
             so.system = sys;
             so.prn = prn;
+            so.signal = sys == 'C' && beidou_ == BeidouSignal::B1C ? kSignalB1C : kSignalPrimary;
             parse_values(data, sys, *cols, so);
             ep.sats.push_back(so);
         }
@@ -467,6 +471,7 @@ bool ObsReader::read_epoch_v3(ObsEpoch& ep)
             SatObservation so;
             so.system = sys;
             so.prn = prn;
+            so.signal = sys == 'C' && beidou_ == BeidouSignal::B1C ? kSignalB1C : kSignalPrimary;
             parse_values(line_.size() > 3 ? line_.substr(3) : std::string(), sys, *cols, so);
             ep.sats.push_back(so);
         }

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "gnss/signal.hpp"
 #include "gnss/gps_time.hpp"
 #include "rinex/crinex.hpp"
 #include "rinex/rinex_io.hpp"
@@ -47,6 +48,7 @@ struct SatObservation {
     double pseudorange_m = 0.0;
     double doppler_hz = 0.0;
     double cn0_dbhz = 0.0;
+    int signal = kSignalPrimary;  // gnss_obs_t SIGNAL_*: BeiDou B1C when the reader was asked for it
 };
 
 struct ObsEpoch {
@@ -74,7 +76,9 @@ public:
     // Reads the header; throws RinexError (file:line) when it is malformed, not an observation file, a version
     // other than 2.10/2.11/3.0x or without types. Plain, gzip (.gz) or compress (.Z) files, each also as
     // Hatanaka compact RINEX 1.0 / 3.0 (crinex.hpp: errors then name the compact file's lines).
-    explicit ObsReader(const std::string& path);
+    // beidou: the BeiDou signal whose codes are read (B1I "2I"/"1I", or B1C "1P", "1X", "1D": pilot, pilot and
+    // data, data); the other systems have one signal here.
+    explicit ObsReader(const std::string& path, BeidouSignal beidou = BeidouSignal::B1I);
     const ObsHeader& header() const { return hdr_; }
     // Next observation epoch into ep (its vector is reused); false at the end of the file. Every check a user of
     // the epochs relies on is made here, so `rinex-check` and `replay` refuse the same files: epochs must come
@@ -103,6 +107,7 @@ private:
     bool read_epoch(ObsEpoch& ep);
 
     LineSource file_;
+    BeidouSignal beidou_ = BeidouSignal::B1I;  // before the header is read: update_columns uses it
     std::unique_ptr<CompactRinexLines> crx_;
     LineInput* src_ = &file_;  // file_, or crx_ decoding it
     bool have_last_ = false;

@@ -69,7 +69,8 @@ SystemTimeOffset on_whole_second(const SystemTimeOffset& o)
 }  // namespace
 
 ObsWriter::ObsWriter(const std::string& path, const ObsWriterHeader& h)
-    : path_(path), out_(path), gps_(h.gps), glonass_(h.glonass), galileo_(h.galileo), beidou_(h.beidou)
+    : path_(path), out_(path), gps_(h.gps), glonass_(h.glonass), galileo_(h.galileo), beidou_(h.beidou),
+      beidou_b1c_(h.beidou_b1c)
 {
     if (!out_) throw RinexError(path + ":0: expected a writable file, got '" + path + "'");
     const int nsys = (h.gps ? 1 : 0) + (h.glonass ? 1 : 0) + (h.galileo ? 1 : 0) + (h.beidou ? 1 : 0);
@@ -96,7 +97,9 @@ ObsWriter::ObsWriter(const std::string& path, const ObsWriterHeader& h)
     // the reader takes C1X too) and BeiDou B1I C2I (band 2 in RINEX 3.01 and 3.03+; 3.02 wrote it as band 1),
     // 3.04 Tables 6 and 9.
     if (h.galileo) out_ << header_line("E    3 C1C D1C S1C", "SYS / # / OBS TYPES") << '\n';
-    if (h.beidou) out_ << header_line("C    3 C2I D2I S2I", "SYS / # / OBS TYPES") << '\n';
+    // BeiDou B1C as its pilot component (3.04 Table 9: band 1, attribute P).
+    if (h.beidou)
+        out_ << header_line(h.beidou_b1c ? "C    3 C1P D1P S1P" : "C    3 C2I D2I S2I", "SYS / # / OBS TYPES") << '\n';
     out_ << header_line("DBHZ", "SIGNAL STRENGTH UNIT") << '\n';
     if (h.interval_s > 0.0) out_ << header_line(format_f(h.interval_s, 10, 3), "INTERVAL") << '\n';
     const Calendar c = calendar_from_gps(h.first_obs);
@@ -142,6 +145,10 @@ void ObsWriter::write_epoch(const GpsTime& t, const std::vector<SatObservation>&
     out_ << b << '\n';
     for (const SatObservation& s : sats) {
         if (!wanted(s.system)) continue;
+        if (s.system == 'C' && (s.signal == kSignalB1C) != beidou_b1c_)
+            throw RinexError(path_ + ": expected BeiDou " + (beidou_b1c_ ? "B1C" : "B1I") + " observations (one signal " +
+                             "per file, as the header declares), got " + (beidou_b1c_ ? "B1I" : "B1C") + " of " +
+                             sat_id(s.system, s.prn));
         std::string line = sat_id(s.system, s.prn);
         line += (s.has_pseudorange ? format_f(s.pseudorange_m, 14, 3) : std::string(14, ' ')) + "  ";
         line += (s.has_doppler ? format_f(s.doppler_hz, 14, 3) : std::string(14, ' ')) + "  ";

@@ -29,6 +29,7 @@ struct ObsWriterHeader {
     std::map<int, int> glonass_channels;  // slot -> k (GLONASS SLOT / FRQ #)
     bool gps = true, glonass = true;
     bool galileo = false, beidou = false;
+    bool beidou_b1c = false;  // BeiDou observations are B1C (C1P D1P S1P), else B1I (C2I D2I S2I)
 };
 
 class ObsWriter {
@@ -47,6 +48,7 @@ private:
     std::ofstream out_;
     long epochs_ = 0;
     bool gps_, glonass_, galileo_, beidou_;
+    bool beidou_b1c_;
 };
 
 class NavWriter {

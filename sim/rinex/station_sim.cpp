@@ -60,6 +60,7 @@ StationSimResult write_station_rinex(const StationSimConfig& cfg)
     MeasurementConfig mc;
     mc.noise = cfg.noise;
     mc.ionosphere.enabled = cfg.ionosphere;
+    mc.beidou_signal = cfg.beidou_signal;
     MeasurementGenerator gen(store, cons, mc, cfg.seed);
 
     StationSimResult res;
@@ -103,6 +104,7 @@ StationSimResult write_station_rinex(const StationSimConfig& cfg)
     oh.glonass = cfg.glonass;
     oh.galileo = cfg.galileo;
     oh.beidou = cfg.beidou;
+    oh.beidou_b1c = cfg.beidou_signal == BeidouSignal::B1C;
     for (const auto& [slot, v] : store.glonass()) oh.glonass_channels[slot] = v.front().freq_channel;
     const Geodetic g{cfg.lat_rad, cfg.lon_rad, cfg.height_m};
     const Eigen::Vector3d up(std::cos(g.lat_rad) * std::cos(g.lon_rad), std::cos(g.lat_rad) * std::sin(g.lon_rad),
@@ -135,6 +137,7 @@ StationSimResult write_station_rinex(const StationSimConfig& cfg)
             s.pseudorange_m = o.pseudorange_m;
             s.doppler_hz = o.doppler_hz;
             s.cn0_dbhz = o.cn0_dbhz;
+            s.signal = o.signal;
             if (cfg.troposphere)
                 for (const SatelliteTruth& t : ep.truth)
                     if (t.system == o.system && t.id == o.id)

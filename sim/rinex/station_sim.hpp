@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gnss/gps_time.hpp"
+#include "gnss/signal.hpp"
 #include "gnss/system_time_offset.hpp"
 
 namespace sepnav::rinex {
@@ -23,6 +24,7 @@ struct StationSimConfig {
     int epochs = 2880;
     double interval_s = 30.0;
     bool gps = true, glonass = false, galileo = false, beidou = false;
+    BeidouSignal beidou_signal = BeidouSignal::B1I;  // B1C: BeiDou-3 MEO / IGSO only, written as C1P
     bool noise = true, ionosphere = true, troposphere = true;
     std::uint64_t seed = 1;
     std::string obs_path, nav_path;

@@ -137,6 +137,7 @@ gnss_measurements_t to_lcm(const GnssEpoch& ep, int64_t utime, int32_t trial, in
         g.pseudorange_m = o.pseudorange_m;
         g.doppler_hz = o.doppler_hz;
         g.cn0_dbhz = static_cast<float>(o.cn0_dbhz);
+        g.signal = static_cast<int8_t>(o.signal);
         m.obs.push_back(g);
     }
     return m;

@@ -44,6 +44,9 @@ void register_sil_keys(io::ScenarioSchema& s)
                                  "Galileo constellation: Walker 24/3/1 (+ galileo_spares), a GSC XML almanac, or a "
                                  "RINEX 3 navigation file's ephemerides"));
     s.add_key("gnss", string_key("galileo_file", "", {}, "almanac (xml) or navigation file (rinex) for galileo_source"));
+    s.add_key("gnss", string_key("beidou_signal", "b1i", {"b1i", "b1c"},
+                                 "the BeiDou signal the receiver tracks: B1I (1561.098 MHz, every satellite) or B1C "
+                                 "(1575.42 MHz, BeiDou-3 MEO and IGSO only)"));
     s.add_key("gnss", string_key("beidou_source", d.beidou_source, {"nominal", "rinex"},
                                  "BeiDou constellation: BeiDou-3 nominal, or a RINEX 3 navigation file's ephemerides "
                                  "(beidou_orbits chooses the groups of either)"));
@@ -249,6 +252,7 @@ SilConfig sil_config_from(const io::Scenario& sc)
     c.galileo_source = sc.get_string("gnss", "galileo_source");
     c.galileo_file = resolve(sc, sc.get_string("gnss", "galileo_file"));
     c.beidou_source = sc.get_string("gnss", "beidou_source");
+    c.meas.beidou_signal = sc.get_string("gnss", "beidou_signal") == "b1c" ? BeidouSignal::B1C : BeidouSignal::B1I;
     c.beidou_file = resolve(sc, sc.get_string("gnss", "beidou_file"));
     if (c.galileo_source != "nominal" && c.galileo_file.empty())
         sc.raise_at("gnss", "galileo_file", "needed for galileo_source " + c.galileo_source);

@@ -67,6 +67,8 @@ static void cn0_neg(fsw_epoch_t *e) { e->obs[2].cn0_dbhz = -5.0f; }
 static void doppler_big(fsw_epoch_t *e) { e->obs[2].doppler_hz = 2.0e5; }
 static void bad_system(fsw_epoch_t *e) { e->obs[2].system = 5; } /* after BeiDou (4): no system */
 static void bad_prn(fsw_epoch_t *e) { e->obs[2].prn = 40; }
+static void b1c_on_gps(fsw_epoch_t *e) { e->obs[2].signal = FSW_SIG_B1C; } /* the epoch is GPS: no B1C */
+static void bad_signal(fsw_epoch_t *e) { e->obs[2].signal = 7; }
 
 static void check_one_rejected(corrupt_fn f, fsw_reject_t reason)
 {
@@ -112,6 +114,9 @@ static void test_bad_obs_unknown_system_or_prn_rejected(void **state)
     (void)state;
     check_one_rejected(bad_system, FSW_REJ_OBS_SYSTEM);
     check_one_rejected(bad_prn, FSW_REJ_OBS_PRN);
+    /* A signal the system does not have: B1C is BeiDou's (fsw_signal_t). */
+    check_one_rejected(b1c_on_gps, FSW_REJ_OBS_SYSTEM);
+    check_one_rejected(bad_signal, FSW_REJ_OBS_SYSTEM);
 }
 
 static void dup(fsw_epoch_t *e)

@@ -42,6 +42,7 @@ static void script_add(script_t *s, int system, int prn, float cn0, double t)
 {
     fsw_obs_t *o = &s->obs[s->n];
     o->system = (int8_t)system;
+    o->signal = FSW_SIG_PRIMARY;
     o->prn = (int16_t)prn;
     o->pseudorange_m = 2.2e7 + 1000.0 * prn + 500.0 * t;
     o->doppler_hz = -500.0 / LAMBDA;
@@ -68,6 +69,37 @@ static const fsw_channel_t *find(const script_t *s, int system, int prn)
         }
     }
     return NULL;
+}
+
+/* A satellite whose signal changes (B1I to B1C) is a new signal: its channel loses lock and the new one acquires
+ * afresh, so lock time never spans two signals; the continuity check of a B1C channel uses L1's wavelength. */
+static void test_a_change_of_signal_is_a_new_signal(void **state)
+{
+    (void)state;
+    script_t s;
+    script_init(&s, 1, 1);
+    for (int k = 0; k < 5; ++k) {
+        script_add(&s, FSW_SYS_BEIDOU, 30, 40.0f, (double)k);
+        s.obs[s.n - 1].signal = FSW_SIG_B1C; /* script_add's Doppler is on 1575.42 MHz: B1C's carrier */
+        script_step(&s, (double)k);
+    }
+    const fsw_channel_t *c = find(&s, FSW_SYS_BEIDOU, 30);
+    assert_non_null(c);
+    assert_int_equal(c->state, FSW_CH_TRACKING);
+    assert_int_equal(c->signal, FSW_SIG_B1C);
+    assert_true(fabs(fsw_channel_lock_time(c, (fsw_gps_time_t){2300, 1004.0}) - 4.0) < 1e-9);
+    assert_int_equal(s.rej[FSW_REJ_OBS_CONTINUITY], 0);
+    script_add(&s, FSW_SYS_BEIDOU, 30, 40.0f, 5.0); /* the same satellite on B1I */
+    script_step(&s, 5.0);
+    c = NULL;
+    for (int k = 0; k < FSW_MAX_CHANNELS; ++k) {
+        if (s.ch[k].state == FSW_CH_TRACKING && s.ch[k].prn == 30) {
+            c = &s.ch[k];
+        }
+    }
+    assert_non_null(c);
+    assert_int_equal(c->signal, FSW_SIG_PRIMARY);
+    assert_true(fsw_channel_lock_time(c, (fsw_gps_time_t){2300, 1005.0}) == 0.0);
 }
 
 static void test_channel_acquires_after_k_epochs_and_loses_after_m_below(void **state)
@@ -369,6 +401,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_channel_acquires_after_k_epochs_and_loses_after_m_below),
+        cmocka_unit_test(test_a_change_of_signal_is_a_new_signal),
         cmocka_unit_test(test_continuity_feasibility_times_follow_the_schedule),
         cmocka_unit_test(test_continuity_select_orders_by_cn0_and_caps),
         cmocka_unit_test(test_pseudorange_or_doppler_jump_drops_lock),

@@ -389,7 +389,7 @@ static void test_wire_check_measurements(void **state)
     assert_non_null(buf);
     len = sepnav_gnss_measurements_t_encode(buf, 0, size, &m);
     assert_int_equal(len, size);
-    assert_int_equal(size, 8 + 32 + 13 * 23); /* fingerprint, header (num_obs at 38), 23 bytes an observation */
+    assert_int_equal(size, 8 + 32 + 13 * 24); /* fingerprint, header (num_obs at 38), 24 bytes an observation */
     assert_true(sepnav_wire_gnss_measurements_ok(buf, (uint32_t)len));
     memset(&d, 0, sizeof d);
     assert_int_equal(sepnav_gnss_measurements_t_decode(buf, 0, len, &d), len);

@@ -743,6 +743,47 @@ static void test_rawx_four_systems(void **state)
     }
 }
 
+/* BeiDou B1C: sigId 5 both ways (UBX-18010854 appendix B), next to B1I D1 (0); B1C on another system is refused
+ * by the encoder and a sigId 5 block of GPS skipped by the decoder. */
+static void test_rawx_beidou_b1c(void **state)
+{
+    fsw_epoch_t e, d;
+    fsw_ubx_rawx_info_t info;
+    fsw_ubx_frame_t f;
+    size_t n;
+    (void)state;
+    memset(&e, 0, sizeof e);
+    e.week = 2345;
+    e.tow_s = 1000.0;
+    e.num_obs = 3;
+    e.obs[0].system = FSW_SYS_BEIDOU;
+    e.obs[0].signal = FSW_SIG_B1C;
+    e.obs[0].prn = 30;
+    e.obs[1].system = FSW_SYS_BEIDOU;
+    e.obs[1].prn = 31;
+    e.obs[2].system = FSW_SYS_GPS;
+    e.obs[2].prn = 7;
+    for (int i = 0; i < 3; ++i) {
+        e.obs[i].pseudorange_m = 2.3e7 + 1.0e5 * i;
+        e.obs[i].doppler_hz = 1234.5;
+        e.obs[i].cn0_dbhz = 40.0f;
+    }
+    assert_int_equal(fsw_ubx_rawx_encode(&e, NULL, 18, out, sizeof out, &n), FSW_UBX_OK);
+    f = reparse(out, n);
+    assert_int_equal(f.payload[16 + 22], FSW_UBX_SIG_BDS_B1C);
+    assert_int_equal(f.payload[16 + 32 + 22], 0);
+    assert_int_equal(fsw_ubx_rawx_decode(f.payload, f.len, &d, &info), FSW_UBX_OK);
+    assert_int_equal(info.skipped, 0);
+    assert_int_equal(d.obs[0].signal, FSW_SIG_B1C);
+    assert_int_equal(d.obs[1].signal, FSW_SIG_PRIMARY);
+    assert_int_equal(d.obs[2].signal, FSW_SIG_PRIMARY);
+    out[6 + 16 + 32 * 2 + 22] = FSW_UBX_SIG_BDS_B1C; /* sigId 5 on GPS (L5 Q there): not taken */
+    assert_int_equal(fsw_ubx_rawx_decode(out + 6, (uint16_t)(n - 8), &d, &info), FSW_UBX_OK);
+    assert_int_equal(info.skipped, 1);
+    e.obs[2].signal = FSW_SIG_B1C;
+    assert_int_equal(fsw_ubx_rawx_encode(&e, NULL, 18, out, sizeof out, &n), FSW_UBX_E_RANGE);
+}
+
 /* ------------------------------------------------------------------------------------------ NAV-SAT, NMEA */
 
 static void set_channel(fsw_nav_output_t *o, int c, int sys, int prn, int st, float cn0)
@@ -921,6 +962,7 @@ int main(void)
         cmocka_unit_test(test_gal_timeoffset_round_trip_and_reference),
         cmocka_unit_test(test_gal_timeoffset_week_and_refusals),
         cmocka_unit_test(test_rawx_four_systems),
+        cmocka_unit_test(test_rawx_beidou_b1c),
         cmocka_unit_test(test_nav_sat_fix_and_nmea_four_systems),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

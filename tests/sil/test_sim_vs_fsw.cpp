@@ -6,6 +6,9 @@
 #include <vector>
 
 #include "io/physics_keys.hpp"
+#include "lcmtypes/sepnav/attitude_t.hpp"
+#include "lcmtypes/sepnav/nav_solution_t.hpp"
+#include "lcmtypes/sepnav_channels.h"
 #include "rinex/rinex_nav.hpp"
 #include "sil/in_process.hpp"
 #include "sil/lcm_messages.hpp"
@@ -289,6 +292,57 @@ void test_four_system_noise_free_fixes_within_0_1_m(void**)
     assert_true(with_fix >= 2);
 }
 
+// BeiDou B1C ([gnss] beidou_signal = b1c) through the in-process SIL, noise-free: the fixes within 0.1 m and their
+// velocities within 5 cm/s of the truth. The Doppler of a B1C observation is on 1575.42 MHz: read at B1I's
+// 1561.098 MHz it would be 0.9 % off (tens of m/s of range rate in orbit), which this velocity check sees.
+struct VelocityCheck : LockstepObserver {
+    double worst_m_s = 0.0;
+    int fixes = 0;
+    void on_epoch_done(const SourceEpoch& epoch, bool answered, const nav_solution_t* answer) override
+    {
+        if (!answered || !answer || answer->problem != nav_solution_t::PROBLEM_FULL || answer->status != 0) return;
+        for (const BusMessage& m : epoch.messages) {
+            if (m.channel != SEPNAV_CH_ATTITUDE) continue;
+            attitude_t a;
+            if (a.decode(m.bytes.data(), 0, static_cast<int>(m.bytes.size())) < 0) continue;
+            const double d = std::sqrt(std::pow(a.v_ecef_m_s[0] - answer->vel_ecef_m_s[0], 2) +
+                                       std::pow(a.v_ecef_m_s[1] - answer->vel_ecef_m_s[1], 2) +
+                                       std::pow(a.v_ecef_m_s[2] - answer->vel_ecef_m_s[2], 2));
+            worst_m_s = std::max(worst_m_s, d);
+            ++fixes;
+        }
+    }
+};
+
+void test_beidou_b1c_noise_free_fixes_and_velocities(void**)
+{
+    SilConfig sil;
+    sil.duration_s = 400.0;
+    sil.meas.noise = false;
+    sil.use_galileo = sil.use_beidou = true;
+    sil.use_gps = sil.use_glonass = false;  // Galileo + BeiDou only: BeiDou carries half of every fix
+    sil.meas.beidou_signal = BeidouSignal::B1C;
+    const TrialConfig physics = default_physics();
+    InProcessLoop loop;
+    TrialRunOptions ro;
+    VelocityCheck vc;
+    int with_fix = 0;
+    for (int trial = 0; trial < 3; ++trial) {
+        TrialWorld world(physics, sil, 23, static_cast<std::uint64_t>(trial));
+        const TrialRunResult r = run_trial(loop.bus(), world, trial, ro, nullptr, &vc);
+        assert_true(r.loop.valid());
+        const double full_max = r.result.error_max_m[3];
+        if (full_max >= 0.0) {
+            ++with_fix;
+            assert_true(full_max < 0.1);
+        }
+    }
+    print_message("Galileo + BeiDou B1C: %d full fixes, worst velocity error %.3g m/s\n", vc.fixes, vc.worst_m_s);
+    assert_true(with_fix >= 2);
+    assert_true(vc.fixes > 100);
+    assert_true(vc.worst_m_s < 0.05);
+}
+
 void test_noise_free_measurements_give_fixes_within_0_1_m(void**)
 {
     SilConfig sil;
@@ -361,6 +415,7 @@ int main()
         cmocka_unit_test(test_galileo_beidou_positions_agree_between_sim_and_fsw),
         cmocka_unit_test(test_real_multignss_records_agree_between_sim_and_fsw),
         cmocka_unit_test(test_four_system_noise_free_fixes_within_0_1_m),
+        cmocka_unit_test(test_beidou_b1c_noise_free_fixes_and_velocities),
         cmocka_unit_test(test_noise_free_measurements_give_fixes_within_0_1_m),
         cmocka_unit_test(test_reference_fix_needs_four_satellites_with_ephemeris),
     };

@@ -45,3 +45,17 @@ def test_corrupt_event_is_reported_with_its_position(build_dir, tmp_path):
     with pytest.raises(LogDecodeError, match=r"event 0 on SEPNAV_GNSS_MEAS"):
         list(read_log(str(log)))
     assert list(read_log(str(log), strict=False)) == []
+
+
+def test_a_log_before_the_signal_field_is_named_as_such(tmp_path):
+    # gnss_measurements_t's fingerprint before gnss_obs_t had its signal field (docs/icd.md, "Old logs"): named, even
+    # when not strict, instead of skipped as an undecodable event.
+    import lcm
+
+    log = tmp_path / "old.lcmlog"
+    w = lcm.EventLog(str(log), "w", overwrite=True)
+    w.write_event(0, "SEPNAV_GNSS_MEAS", bytes.fromhex("32b48d5009403c5a") + bytes(40))
+    w.close()
+    for strict in (True, False):
+        with pytest.raises(LogDecodeError, match=r"written before gnss_obs_t had its signal field"):
+            list(read_log(str(log), strict=strict))

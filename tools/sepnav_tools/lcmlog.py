@@ -26,6 +26,10 @@ class Event:
     message: object     # decoded sepnav.* instance
 
 
+# gnss_measurements_t's fingerprint before gnss_obs_t gained its signal field (2026-12-17, docs/icd.md "Old logs").
+MEASUREMENTS_BEFORE_SIGNAL = bytes.fromhex("32b48d5009403c5a")
+
+
 def message_type(channel: str):
     """The generated class for a channel, or None for a channel outside the contract."""
     name = contract().channel_types.get(channel)
@@ -52,6 +56,12 @@ def read_log(path: str, channels: set[str] | None = None, strict: bool = True) -
             try:
                 msg = cls.decode(ev.data)
             except Exception as exc:  # the generated decoder raises ValueError or struct.error
+                if ev.data[:8] == MEASUREMENTS_BEFORE_SIGNAL:
+                    raise LogDecodeError(
+                        f"{path}: event {index} on {ev.channel}: the log was written before gnss_obs_t had its signal "
+                        "field (gnss_measurements_t fingerprint 0x32b48d5009403c5a; docs/icd.md, 'Old logs'): run "
+                        "the trial again with this sepnav"
+                    ) from exc
                 if strict:
                     raise LogDecodeError(f"{path}: event {index} on {ev.channel}: {exc}") from exc
                 continue

@@ -36,6 +36,7 @@
 #define FSW_BDS_OMEGA_E 7.2921150e-5          /* rad/s */
 #define FSW_BDS_F (-4.442807309e-10)          /* -2 sqrt(GM)/c^2, s/m^0.5 */
 #define FSW_BDS_B1I_HZ 1561.098e6
+#define FSW_BDS_B1C_HZ 1575.42e6 /* BDS-SIS-ICD-B1C 1.0: GPS L1's carrier */
 #define FSW_BDT_WEEK_OFFSET 1356              /* BDT week = GPS week - 1356 (BDT epoch 2006-01-01 UTC) */
 #define FSW_BDT_GPST_S 14.0                   /* BDT = GPST - 14 s (the leap seconds between the two epochs) */
 #define FSW_BDS_GEO_INCL_RAD (-0.0872664625997164788) /* -5 deg: R_X of the GEO satellites' broadcast frame */

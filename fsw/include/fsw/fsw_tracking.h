@@ -28,6 +28,7 @@ typedef struct fsw_channel {
     float cn0_dbhz;          /* last C/N0 */
     int16_t prn;             /* 0 when idle */
     int8_t system;           /* fsw_system_t, 0 when idle */
+    int8_t signal;           /* fsw_signal_t of the tracked signal (a change of signal is a new signal) */
     int8_t state;            /* fsw_channel_state_t */
     uint8_t above;           /* consecutive epochs at or above the acquisition threshold */
     uint8_t below;           /* consecutive epochs below the tracking threshold while TRACKING */

@@ -91,8 +91,14 @@ typedef struct fsw_time_offset {
 } fsw_time_offset_t;
 
 /* One observation (lcmtypes/gnss_obs_t.lcm). */
+/* The signal of an observation (lcmtypes/gnss_obs_t.lcm SIGNAL_*): FSW_SIG_PRIMARY is the system's first open civil
+ * signal (GPS L1 C/A, GLONASS L1OF, Galileo E1, BeiDou B1I), FSW_SIG_B1C BeiDou B1C (1575.42 MHz). A zeroed
+ * fsw_obs_t is of the primary signal. */
+typedef enum fsw_signal { FSW_SIG_PRIMARY = 0, FSW_SIG_B1C = 1 } fsw_signal_t;
+
 typedef struct fsw_obs {
     int8_t system;   /* fsw_system_t */
+    int8_t signal;   /* fsw_signal_t; FSW_SIG_B1C only with FSW_SYS_BEIDOU (else FSW_REJ_OBS_SYSTEM) */
     int16_t prn;     /* GPS PRN, GLONASS slot, Galileo SVID or BeiDou PRN */
     double pseudorange_m;
     double doppler_hz; /* positive when approaching */
@@ -122,7 +128,7 @@ typedef enum fsw_reject {
     FSW_REJ_OBS_PSEUDORANGE = 1, /* outside the band possible between the ground and the maximum altitude */
     FSW_REJ_OBS_CN0 = 2,         /* C/N0 outside the configured band */
     FSW_REJ_OBS_DOPPLER = 3,     /* |Doppler| above the configured maximum */
-    FSW_REJ_OBS_SYSTEM = 4,      /* system unknown or disabled (cfg.use_gps, use_glonass, use_galileo, use_beidou) */
+    FSW_REJ_OBS_SYSTEM = 4,      /* system unknown or disabled (cfg.use_gps .. use_beidou), or a signal it lacks */
     FSW_REJ_OBS_PRN = 5,         /* PRN / slot outside 1..FSW_MAX_*_SATS */
     FSW_REJ_OBS_DUPLICATE = 6,   /* the same satellite more than once in one epoch (every copy rejected) */
     FSW_REJ_OBS_CAPACITY = 7,    /* num_obs beyond FSW_MAX_OBS (or negative) */

@@ -74,9 +74,13 @@ fsw_ubx_status_t fsw_ubx_rawx_encode(const fsw_epoch_t *e, const int8_t *glo_fre
                 return FSW_UBX_E_RANGE;
             }
             b[20] = FSW_UBX_GNSS_BEIDOU;
-            b[22] = (uint8_t)(fsw_bds_is_geo(o->prn) ? 1u : 0u); /* B1I D2 from the GEOs, D1 from the others */
+            /* B1C (sigId 5), or B1I: D2 (1) from the GEOs, D1 (0) from the others */
+            b[22] = (uint8_t)(o->signal == FSW_SIG_B1C ? FSW_UBX_SIG_BDS_B1C : fsw_bds_is_geo(o->prn) ? 1u : 0u);
             b[23] = 0u;
         } else {
+            return FSW_UBX_E_RANGE;
+        }
+        if (o->signal != FSW_SIG_PRIMARY && !(o->signal == FSW_SIG_B1C && o->system == FSW_SYS_BEIDOU)) {
             return FSW_UBX_E_RANGE;
         }
         if (fsw_fabs(o->doppler_hz) > 3.0e38) {
@@ -128,14 +132,16 @@ fsw_ubx_status_t fsw_ubx_rawx_decode(const uint8_t *pl, uint16_t len, fsw_epoch_
         const uint8_t gnss = b[20], sv = b[21], sig = b[22], trk = b[30];
         const int sys = fsw_ubx_system(gnss);
         /* the first civil signal of each system: sigId 0, and for Galileo E1 B (1) as well as E1 C (0), for BeiDou
-         * B1I D2 (1) as well as D1 (0) */
+         * B1I D2 (1) as well as D1 (0); and BeiDou B1C (5) */
         const unsigned sig_max = (sys == FSW_SYS_GALILEO || sys == FSW_SYS_BEIDOU) ? 1u : 0u;
-        if (sys == FSW_SYS_NONE || sig > sig_max || (trk & 0x01u) == 0u || e->num_obs >= FSW_MAX_OBS) {
+        const int b1c = sys == FSW_SYS_BEIDOU && sig == FSW_UBX_SIG_BDS_B1C;
+        if (sys == FSW_SYS_NONE || (sig > sig_max && !b1c) || (trk & 0x01u) == 0u || e->num_obs >= FSW_MAX_OBS) {
             info->skipped++;
             continue;
         }
         o = &e->obs[e->num_obs];
         o->system = (int8_t)sys;
+        o->signal = (int8_t)(b1c ? FSW_SIG_B1C : FSW_SIG_PRIMARY);
         o->prn = (int16_t)sv; /* range checked by the core (FSW_REJ_OBS_PRN) */
         o->pseudorange_m = fsw_ubx_get_r8(b);
         o->doppler_hz = (double)fsw_ubx_get_r4(b + 16);

@@ -151,6 +151,7 @@ void nh_make_meas(nh_t *h, int64_t k, sepnav_gnss_measurements_t *m, sepnav_gnss
     m->num_obs = e.num_obs;
     for (int i = 0; i < e.num_obs; ++i) {
         storage[i].system = e.obs[i].system;
+        storage[i].signal = e.obs[i].signal;
         storage[i].prn = e.obs[i].prn;
         storage[i].pseudorange_m = e.obs[i].pseudorange_m;
         storage[i].doppler_hz = e.obs[i].doppler_hz;

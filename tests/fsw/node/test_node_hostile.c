@@ -248,12 +248,12 @@ static void test_node_truncated_measurement(void **state)
     assert_non_null(buf);
     assert_int_equal(sepnav_gnss_measurements_t_encode(buf, 0, n, &m), n);
     const long answers = H.answers;
-    for (int cut = 1; cut < 3 * 23; ++cut) {
+    for (int cut = 1; cut < 3 * 24; ++cut) {
         nh_publish(&H, SEPNAV_CH_GNSS_MEAS, buf, (size_t)(n - cut)); /* the last observations cut short */
     }
     assert_int_equal(H.answers, answers);
 #ifndef NH_BASELINE
-    assert_int_equal(H.node->stats.truncated, 3 * 23 - 1);
+    assert_int_equal(H.node->stats.truncated, 3 * 24 - 1);
 #endif
     free(buf);
     still_fixing(k, 5);

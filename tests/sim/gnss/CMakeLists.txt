@@ -4,6 +4,7 @@ foreach(t
     test_gnss_constellations
     test_gnss_constellations_multi
     test_gnss_constellations_from_files
+    test_gnss_beidou_b1c
     test_gnss_ephemeris_gps
     test_gnss_ephemeris_glonass
     test_gnss_ephemeris_kepler

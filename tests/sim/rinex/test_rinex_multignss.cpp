@@ -155,11 +155,19 @@ void test_time_system_corrections(void** state)
         SEPNAV_ASSERT_NEAR(gps_diff_s(b.t_ref, from_system_time(GnssSystem::Beidou, 949, 3600.0)), 0.0, 0.0);
         const NavData u = read_nav_file(write_file("tsc3.rnx", nav_header("3.04", bdut)));
         assert_int_equal(u.header.time_offsets.size(), 0);
-        // A BDUT whose W is the GPS week (2305 read as BDT week 2305: 1356 weeks after GPUT's) makes no offset.
+        // A BDUT whose W is the GPS week (2305 read as BDT week 2305 lies 1356 weeks after GPUT's) is read as GPS
+        // week and seconds, as DLR's merged files write it (tests/data/rinex-brdm-2023073).
         const std::string bdut_gps_week = H("BDUT  5.0000000000E-09-2.000000000E-15  86386 2305", "TIME SYSTEM CORR");
         const NavData w = read_nav_file(write_file("tsc5.rnx", nav_header("3.04", gput + bdut_gps_week)));
-        assert_int_equal(w.header.time_offsets.size(), 0);
-        assert_true(w.header.beidou_offset_source.rfind("none (BDUT and GPUT reference times 949", 0) == 0);
+        assert_int_equal(w.header.time_offsets.size(), 1);
+        assert_true(w.header.beidou_offset_source.find("read as GPS week and seconds") != std::string::npos);
+        SEPNAV_ASSERT_NEAR(gps_diff_s(w.header.time_offsets[0].t_ref, GpsTime{2305, 86386.0}), 0.0, 0.0);
+        SEPNAV_ASSERT_NEAR(w.header.time_offsets[0].a0_s, 5e-9 - (2e-9 + 1e-15 * (86386.0 - 61440.0)), 1e-22);
+        // Neither reading near GPUT (GPS week 2400 is 95 weeks later): no offset, and why.
+        const std::string bdut_far = H("BDUT  5.0000000000E-09-2.000000000E-15  86386 2400", "TIME SYSTEM CORR");
+        const NavData f = read_nav_file(write_file("tsc6.rnx", nav_header("3.04", gput + bdut_far)));
+        assert_int_equal(f.header.time_offsets.size(), 0);
+        assert_true(f.header.beidou_offset_source.rfind("none (BDUT and GPUT reference times", 0) == 0);
     }
     {
         // RINEX 3.00 / 3.01 named the Galileo entry GPGA (GPS to GAL), with the same A0G, A1G.
@@ -517,10 +525,11 @@ struct StationFiles {
     StationSimResult res;
 };
 
-StationFiles station(const std::string& name, bool noise, int epochs)
+StationFiles station(const std::string& name, bool noise, int epochs, BeidouSignal beidou = BeidouSignal::B1I)
 {
     StationSimConfig c;
     c.gps = c.glonass = c.galileo = c.beidou = true;
+    c.beidou_signal = beidou;
     c.noise = c.ionosphere = c.troposphere = noise;
     c.epochs = epochs;
     c.interval_s = 30.0;
@@ -574,6 +583,40 @@ std::string without_corr(const std::string& nav, const std::string& name, const 
         if (keep) text += line + "\n";
     }
     return write_file(name, text);
+}
+
+// BeiDou B1C through RINEX: station-rinex writes C1P / D1P / S1P (3.04 Table 9), replay --beidou-signal b1c reads
+// them as SIGNAL_B1C and fixes BeiDou alone to the millimetre (its Doppler on 1575.42 MHz); asked for B1I, the
+// same file has no BeiDou observation to give.
+void test_beidou_b1c_station_through_rinex(void** state)
+{
+    (void)state;
+    const int n = 60;
+    const StationFiles f = station("st4_b1c", false, n, BeidouSignal::B1C);
+    {
+        std::ifstream in(f.obs);
+        std::string line;
+        bool declared = false;
+        while (std::getline(in, line) && line.find("END OF HEADER") == std::string::npos)
+            declared = declared || line.rfind("C    3 C1P D1P S1P", 0) == 0;
+        assert_true(declared);
+    }
+    ReplayOptions b1c = options(f, false);
+    only(b1c, 16);
+    b1c.beidou_signal = BeidouSignal::B1C;
+    std::vector<ReplayEpoch> v;
+    const ReplaySummary r = run_replay(b1c, [&](const ReplayEpoch& e) { v.push_back(e); });
+    long used = 0;
+    for (const ReplayEpoch& e : v) used += e.used_per_system[4];
+    std::fprintf(stderr, "BeiDou B1C alone: %ld fixes, RMS 3-D %.4f m, max %.4f m; %ld satellite uses\n", r.fixes,
+                 r.errors.rms_3d_m, r.errors.max_3d_m, used);
+    assert_int_equal(r.fixes, n);
+    assert_true(used >= 4 * n);
+    assert_true(r.errors.max_3d_m < 5e-3);
+    ReplayOptions b1i = options(f, false);
+    only(b1i, 16);
+    const ReplaySummary none = run_replay(b1i, [](const ReplayEpoch&) {});
+    assert_int_equal(none.fixes, 0);
 }
 
 void test_four_system_station_noise_free(void** state)
@@ -734,6 +777,7 @@ int main()
         cmocka_unit_test(test_galileo_and_beidou_observations),
         cmocka_unit_test(test_writer_read_back),
         cmocka_unit_test(test_sil_constellations_from_a_navigation_file),
+        cmocka_unit_test(test_beidou_b1c_station_through_rinex),
         cmocka_unit_test(test_four_system_station_noise_free),
         cmocka_unit_test(test_four_system_station_with_noise),
         cmocka_unit_test(test_rtklib_reads_the_written_files),

@@ -61,6 +61,7 @@ extern "C" {
 #define FSW_UBX_GNSS_GPS 0u
 #define FSW_UBX_GNSS_GALILEO 2u
 #define FSW_UBX_GNSS_BEIDOU 3u
+#define FSW_UBX_SIG_BDS_B1C 5u /* RXM-RAWX sigId of BeiDou B1C (UBX-18010854 appendix B; D1 0, D2 1) */
 #define FSW_UBX_GNSS_GLONASS 6u
 #define FSW_UBX_GAL_SV_MAX 36
 #define FSW_UBX_BDS_SV_MAX 63
@@ -115,11 +116,12 @@ typedef struct fsw_ubx_rawx_info {
  * rounded to 1 dB-Hz); trkStat prValid. gnssId / svId / sigId (UBX-18010854 appendix B "Signal identifiers"):
  * GPS 0 / PRN 1..32 / 0 L1 C/A; GLONASS 6 / slot 1..FSW_MAX_GLO_SATS / 0 L1OF with freqId = k + 7 from
  * glo_freq[slot] (may be NULL: 7); Galileo 2 / SVID 1..36 / 0 E1 C; BeiDou 3 / PRN 1..63 / 0 B1I D1, or 1 B1I D2
- * for the GEO PRNs 1-5 and 59-63 (the satellites that broadcast D2). Other systems: FSW_UBX_E_RANGE. */
+ * for the GEO PRNs 1-5 and 59-63 (the satellites that broadcast D2), or 5 B1C (FSW_SIG_B1C). Other systems, or a
+ * signal a system lacks: FSW_UBX_E_RANGE. */
 fsw_ubx_status_t fsw_ubx_rawx_encode(const fsw_epoch_t *e, const int8_t *glo_freq /* [FSW_MAX_GLO_SATS + 1] */,
                                      int8_t leap_s, uint8_t *out, size_t cap, size_t *n);
 /* Decodes into e the blocks with prValid of GPS L1 C/A (sigId 0), GLONASS L1OF (0), Galileo E1 C or E1 B (0, 1) and
- * BeiDou B1I D1 or D2 (0, 1), as systems 1..4; the rest (other GNSS or signal) skipped and counted in info. svId,
+ * BeiDou B1I D1 or D2 (0, 1) or B1C (5, as FSW_SIG_B1C), as systems 1..4; the rest (other GNSS or signal) skipped and counted in info. svId,
  * pseudorange, Doppler and C/N0 are the core's to check (FSW_REJ_OBS_*: PRN range, NaN, bands). */
 fsw_ubx_status_t fsw_ubx_rawx_decode(const uint8_t *pl, uint16_t len, fsw_epoch_t *e, fsw_ubx_rawx_info_t *info);
 
