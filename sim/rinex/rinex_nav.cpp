@@ -372,8 +372,9 @@ NavReader::Kind NavReader::next(GpsEphemeris& gps, GlonassEphemeris& glo, Kepler
             s = parse_double(src_, field(line_, 21, 2), "seconds in columns 22-23");
             col0 = 23;
         }
-        if (y < 1980 || mo < 1 || mo > 12 || d < 1 || d > 31 || h < 0 || h > 23 || mi < 0 || mi > 59 || s < 0.0 ||
-            s >= 61.0)
+        // (GPS time starts 1980-01-06: an earlier date would reach the calendar conversion, whose error has no line.)
+        if (y < 1980 || (y == 1980 && mo == 1 && d < 6) || mo < 1 || mo > 12 || d < 1 || d > 31 || h < 0 || h > 23 ||
+            mi < 0 || mi > 59 || s < 0.0 || s >= 61.0)
             src_.raise("an epoch date and time", trim(field(line_, 0, col0)));
         for (int k = 0; k < 3; ++k) {
             const std::string f = field(line_, static_cast<std::size_t>(col0 + 19 * k), 19);

@@ -232,10 +232,18 @@ const ObsReader::Columns* ObsReader::columns_for(char sys) const
 
 GpsTime ObsReader::epoch_time(int y, int mo, int d, int h, int mi, double s) const
 {
-    if (hdr_.time_system == "GLO") return gps_from_utc(y, mo, d, h, mi, s);
-    const GpsTime t = gps_from_calendar(y, mo, d, h, mi, s);
-    if (hdr_.time_system == "BDT") return gps_add_s(t, 14.0);  // BDT = GPS - 14 s (3.04 section 3.6)
-    return t;
+    // A date the GPS scale cannot hold (before 1980-01-06, a month or day out of range) is the file's error, named
+    // at its line like every other (the calendar conversion's own GnssInputError has no file:line; fuzz_rinex_obs).
+    try {
+        if (hdr_.time_system == "GLO") return gps_from_utc(y, mo, d, h, mi, s);
+        const GpsTime t = gps_from_calendar(y, mo, d, h, mi, s);
+        if (hdr_.time_system == "BDT") return gps_add_s(t, 14.0);  // BDT = GPS - 14 s (3.04 section 3.6)
+        return t;
+    } catch (const RinexError&) {
+        throw;
+    } catch (const GnssInputError& e) {
+        src_->raise("an epoch date the GPS time scale holds (1980-01-06 or later)", e.what());
+    }
 }
 
 bool ObsReader::next(ObsEpoch& ep)

@@ -145,6 +145,10 @@ void test_obs_record_errors(void** state)
                  "record 2 of 2 of the event at line 4, got 'end of file'");
 
     const std::string h2 = obs_header_v2();
+    // A date before GPS time began (1980-01-01; 2-digit years are 1980-2079, the fuzzer found -4): named at its
+    // line, not the calendar conversion's bare error (tests/fuzz/corpus/rinex_obs/epoch_date_before_gps_epoch).
+    expect_error("v2before.rnx", h2 + " 80  1  1  0  0  0.0000000  0  1G05\n  21000000.123          45.000\n", 'o', 4,
+                 "an epoch date the GPS time scale holds");
     expect_error("v2trunc.rnx", h2 + " 24  3 10  0  0  0.0000000  0  2G05G06\n  21000000.123          45.000\n", 'o',
                  5, "the observation record of G6 (epoch at line 4), got 'end of file'");
     expect_error("v2satlist.rnx", h2 + " 24  3 10  0  0  0.0000000  0 13G01G02G03G04G05G06G07G08G09G10G11G12\n", 'o',
