@@ -48,6 +48,20 @@ void through_bytes(const CppMsg& m, CMsg* out, int (*decode)(const void*, int, i
     assert_true(decode(buf.data(), 0, static_cast<int>(buf.size()), out) == static_cast<int>(buf.size()));
 }
 
+// A Galileo / BeiDou ephemeris as the fsw stores it after the contract's bytes: encoded, decoded by the C decoder,
+// converted, checked and packed into the GPS-time slot.
+fsw_kep_eph_slot_t fsw_slot_after_the_bytes(const KeplerEphemeris& e)
+{
+    sepnav_kepler_ephemeris_t msg;
+    through_bytes(to_lcm(e, 0), &msg, &sepnav_kepler_ephemeris_t_decode);
+    fsw_kepler_ephemeris_t fe;
+    fsw_lcm_to_kep_eph(&msg, &fe);
+    assert_int_equal(fsw_kep_eph_check(&fe), FSW_OK);
+    fsw_kep_eph_slot_t slot;
+    fsw_kep_eph_pack(&fe, &slot);
+    return slot;
+}
+
 double dist(const Eigen::Vector3d& a, const double b[3])
 {
     return std::sqrt((a.x() - b[0]) * (a.x() - b[0]) + (a.y() - b[1]) * (a.y() - b[1]) +
@@ -152,11 +166,7 @@ void test_galileo_beidou_positions_agree_between_sim_and_fsw(void**)
             for (const auto& e : ephs) {
                 sepnav_kepler_ephemeris_t msg;
                 through_bytes(to_lcm(e, 0), &msg, &sepnav_kepler_ephemeris_t_decode);
-                fsw_kepler_ephemeris_t fe;
-                fsw_lcm_to_kep_eph(&msg, &fe);
-                assert_int_equal(fsw_kep_eph_check(&fe), FSW_OK);
-                fsw_kep_eph_slot_t slot;
-                fsw_kep_eph_pack(&fe, &slot);
+                const fsw_kep_eph_slot_t slot = fsw_slot_after_the_bytes(e);
                 geo += slot.geo;
                 const GpsTime toe = from_system_time(e.system, e.week, e.toe_s);
                 const fsw_time_offset_t& o = off[msg.system];
@@ -206,13 +216,7 @@ void test_real_multignss_records_agree_between_sim_and_fsw(void**)
     all.insert(all.end(), d.beidou.begin(), d.beidou.end());
     for (size_t i = 0; i < all.size(); ++i) {
         const KeplerEphemeris& e = all[i];
-        sepnav_kepler_ephemeris_t msg;
-        through_bytes(to_lcm(e, 0), &msg, &sepnav_kepler_ephemeris_t_decode);
-        fsw_kepler_ephemeris_t fe;
-        fsw_lcm_to_kep_eph(&msg, &fe);
-        assert_int_equal(fsw_kep_eph_check(&fe), FSW_OK);
-        fsw_kep_eph_slot_t slot;
-        fsw_kep_eph_pack(&fe, &slot);
+        const fsw_kep_eph_slot_t slot = fsw_slot_after_the_bytes(e);
         const GpsTime toe = from_system_time(e.system, e.week, e.toe_s);
         for (double dt = -3600.0; dt <= 3600.0; dt += 599.0) {
             const GpsTime t = gps_add_s(toe, dt);
