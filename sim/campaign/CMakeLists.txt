@@ -7,6 +7,8 @@ add_library(sepnav_sim_campaign STATIC
   campaign_runner.cpp
   campaign_store.cpp
   cone_estimator.cpp
+  cone_geometry.cpp
+  cone_needed_values.cpp
   cone_total_probability.cpp
   estimator_summary.cpp
   sil_estimator.cpp

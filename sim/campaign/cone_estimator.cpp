@@ -2,18 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "campaign/cone_geometry.hpp"
+#include "campaign/four_largest.hpp"
 #include "environment/constants.hpp"
-#include "environment/earth_frames.hpp"
-#include "gnss/kepler_orbit.hpp"
 #include "gnss/signal.hpp"
 #include "gnss/sidereal_time.hpp"
-#include "dynamics/orbit.hpp"
-#include "gnss/visibility.hpp"
 #include "separation/trial_rng.hpp"
 #include "sil/trial_world.hpp"
 
@@ -24,11 +21,8 @@ namespace {
 // SIL for a (seed, trial) (tests/sim/campaign checks the two agree).
 constexpr std::uint64_t kStreamEpochOffset = 0x5e9a7a11c0ffee01ULL;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr float kBlockedCos = -2.0f;  // below any cosine: blocked, or outside every cone
+constexpr float kBlockedCos = kConeBlockedCos;
 }  // namespace
-
-std::array<float, kOutcomes> critical_cosines(const std::vector<float>& cosines, int satellites, int epochs,
-                                              const std::array<int, kModes>& window_epochs);
 
 const char* problem_name(int problem) { return problem == 0 ? "limited" : "full"; }
 const char* mode_name(int mode) { return mode == 0 ? "hot" : mode == 1 ? "warm" : "cold"; }
@@ -72,60 +66,60 @@ std::array<float, kOutcomes> critical_cosines(const std::vector<float>& cosines,
     if (cosines.size() != static_cast<std::size_t>(satellites) * static_cast<std::size_t>(epochs))
         throw std::invalid_argument("critical_half_angles: angles must hold satellites x epochs values");
     // Only satellites inside the antenna limit at some epoch can be members of a group.
-    std::vector<int> active;
-    for (int s = 0; s < satellites; ++s) {
+    int active = 0;
+    for (int s = 0; s < satellites && active < 3; ++s) {
         const float* a = cosines.data() + static_cast<std::size_t>(s) * epochs;
-        if (std::any_of(a, a + epochs, [](float v) { return v > kBlockedCos; })) active.push_back(s);
+        active += std::any_of(a, a + epochs, [](float v) { return v > kBlockedCos; });
     }
-    const int na = static_cast<int>(active.size());
-    if (na < 3) return out;
-    // Satellites inside the limit at each epoch: a window that starts where fewer than 3 are cannot hold a group.
-    std::vector<int> count(static_cast<std::size_t>(epochs), 0);
-    for (int j = 0; j < na; ++j) {
-        const float* a = cosines.data() + static_cast<std::size_t>(active[j]) * epochs;
-        for (int e = 0; e < epochs; ++e) count[static_cast<std::size_t>(e)] += a[e] > kBlockedCos;
-    }
-    thread_local std::vector<float> wmin, prefix, suffix;
+    if (active < 3) return out;
+    for (int m = 0; m < kModes; ++m)
+        if (window_epochs[m] < 1)
+            throw std::invalid_argument("critical_half_angles: window of " + std::to_string(window_epochs[m]) +
+                                        " epochs");
+    // A satellite's window minimum is above kBlockedCos only for windows inside one of its runs of unblocked
+    // epochs, so only those windows are visited: per run the sliding-window minimum of the cosine (van Herk /
+    // Gil-Werman: block-wise prefix and suffix minima, min over [t, t+L) = min(suffix[t], prefix[t+L-1])), each
+    // pushed into its start's four largest. The 3rd and 4th largest window minima of a start are the smallest
+    // cone half-angles that keep a group of 3 (4) satellites inside for the whole window; their maximum over the
+    // starts is the result (a start where fewer than 3 satellites are unblocked keeps kBlockedCos).
+    thread_local std::vector<float> prefix, suffix;
+    thread_local std::vector<FourLargest> top[kModes];
     prefix.resize(static_cast<std::size_t>(epochs));
     suffix.resize(static_cast<std::size_t>(epochs));
-    for (int m = 0; m < kModes; ++m) {
-        const int L = window_epochs[m];
-        if (L < 1) throw std::invalid_argument("critical_half_angles: window of " + std::to_string(L) + " epochs");
-        if (L > epochs) continue;  // the window is longer than the trial: never solved
-        const int starts = epochs - L + 1;
-        wmin.assign(static_cast<std::size_t>(na) * starts, 0.0f);  // [start][active satellite]
-        // Sliding-window minimum of the cosine per satellite (van Herk / Gil-Werman: block-wise prefix and
-        // suffix minima, min over [t, t+L) = min(suffix[t], prefix[t+L-1])).
-        for (int j = 0; j < na; ++j) {
-            const float* a = cosines.data() + static_cast<std::size_t>(active[j]) * epochs;
-            for (int b = 0; b < epochs; b += L) {
-                const int e_end = std::min(epochs, b + L);
-                float run = a[b];
-                for (int e = b; e < e_end; ++e) prefix[e] = run = std::min(run, a[e]);
-                run = a[e_end - 1];
-                for (int e = e_end - 1; e >= b; --e) suffix[e] = run = std::min(run, a[e]);
+    for (int m = 0; m < kModes; ++m)
+        if (window_epochs[m] <= epochs)
+            top[m].assign(static_cast<std::size_t>(epochs - window_epochs[m] + 1), FourLargest(kBlockedCos));
+    for (int s = 0; s < satellites; ++s) {
+        const float* a = cosines.data() + static_cast<std::size_t>(s) * epochs;
+        for (int r0 = 0; r0 < epochs;) {
+            if (!(a[r0] > kBlockedCos)) {
+                ++r0;
+                continue;
             }
-            for (int t = 0; t < starts; ++t) wmin[static_cast<std::size_t>(t) * na + j] = std::min(suffix[t], prefix[t + L - 1]);
-        }
-        // For each window start, the 3rd and 4th largest window minima over the satellites: the smallest cone
-        // half-angle that keeps a group of 3 (4) satellites inside for the whole window.
-        float best3 = kBlockedCos, best4 = kBlockedCos;
-        for (int t = 0; t < starts; ++t) {
-            if (count[static_cast<std::size_t>(t)] < 3 || count[static_cast<std::size_t>(t + L - 1)] < 3) continue;
-            float s4[4] = {kBlockedCos, kBlockedCos, kBlockedCos, kBlockedCos};
-            const float* w = wmin.data() + static_cast<std::size_t>(t) * na;
-            for (int j = 0; j < na; ++j) {
-                const float v = w[j];
-                if (v <= s4[3]) continue;
-                int i = 3;
-                while (i > 0 && s4[i - 1] < v) {
-                    s4[i] = s4[i - 1];
-                    --i;
+            int r1 = r0 + 1;
+            while (r1 < epochs && a[r1] > kBlockedCos) ++r1;
+            for (int m = 0; m < kModes; ++m) {
+                const int L = window_epochs[m];
+                if (L > r1 - r0) continue;  // no window of this mode fits the run (nor the trial)
+                for (int b = r0; b < r1; b += L) {
+                    const int e_end = std::min(r1, b + L);
+                    float run = a[b];
+                    for (int e = b; e < e_end; ++e) prefix[e] = run = std::min(run, a[e]);
+                    run = a[e_end - 1];
+                    for (int e = e_end - 1; e >= b; --e) suffix[e] = run = std::min(run, a[e]);
                 }
-                s4[i] = v;
+                FourLargest* tm = top[m].data();
+                for (int t = r0; t + L <= r1; ++t) tm[t].push(std::min(suffix[t], prefix[t + L - 1]));
             }
-            best3 = std::max(best3, s4[2]);
-            best4 = std::max(best4, s4[3]);
+            r0 = r1;
+        }
+    }
+    for (int m = 0; m < kModes; ++m) {
+        if (window_epochs[m] > epochs) continue;  // the window is longer than the trial: never solved
+        float best3 = kBlockedCos, best4 = kBlockedCos;
+        for (const FourLargest& s4 : top[m]) {
+            best3 = std::max(best3, s4.v[2]);
+            best4 = std::max(best4, s4.v[3]);
         }
         out[0 * kModes + m] = best3;
         out[1 * kModes + m] = best4;
@@ -182,9 +176,12 @@ int ConeEstimator::epochs(const TrialDraw& draw) const
 std::array<double, kOutcomes> ConeEstimator::critical_for(const TrialDraw& draw, ConeAxis axis) const
 {
     // Per-thread scratch: the half-megabyte buffers are reused from trial to trial instead of mapped anew.
+    thread_local ConeGeometry geo;
     thread_local std::vector<float> cosines;
-    fill_cone_cosines(draw, axis, cosines);
-    const auto cc = critical_cosines(cosines, satellites(), epochs(draw), window_epochs_);
+    geo.build(draw, axis, sats_, physics_, sil_, campaign_, antenna_limit_rad_);
+    // Only the values the search needs (cone_geometry.hpp): the same results as on cone_cosines' full array.
+    fill_needed_cone_values(geo, window_epochs_, cosines);
+    const auto cc = critical_cosines(cosines, satellites(), geo.epochs(), window_epochs_);
     std::array<double, kOutcomes> crit;
     for (int k = 0; k < kOutcomes; ++k) crit[k] = cc[k] < -1.0f ? kInf : std::acos(static_cast<double>(cc[k]));
     return crit;
@@ -192,111 +189,13 @@ std::array<double, kOutcomes> ConeEstimator::critical_for(const TrialDraw& draw,
 
 std::vector<float> ConeEstimator::cone_cosines(const TrialDraw& draw, ConeAxis axis) const
 {
-    std::vector<float> out;
-    fill_cone_cosines(draw, axis, out);
-    return out;
-}
-
-void ConeEstimator::fill_cone_cosines(const TrialDraw& draw, ConeAxis axis, std::vector<float>& cosines) const
-{
-    using namespace constants;
-    const double step = campaign_.cone_step_s;
-    const int epochs = this->epochs(draw);
-    const int nsat = static_cast<int>(sats_.size());
-
-    // Satellite Earth-fixed states at nodes every hs seconds; cubic Hermite in between: the error is below
-    // hs^4/384 max|x|, with |x| ~ (2 pi/T)^4 a ~ 1.3e-8 m/s^4 for a 12 h orbit seen from the rotating Earth
-    // (Earth rate and orbit rate add up to about 2.2e-4 rad/s), i.e. 0.3 m at hs = 300 s.
-    const double hs = campaign_.cone_sat_node_step_s;
-    const int snodes = static_cast<int>(std::ceil(draw.window_s / hs)) + 2;
-    std::vector<StateEcef> node_states(static_cast<std::size_t>(nsat) * snodes);
+    ConeGeometry geo;
+    geo.build(draw, axis, sats_, physics_, sil_, campaign_, antenna_limit_rad_);
+    const int epochs = geo.epochs(), nsat = geo.satellites();
+    std::vector<float> out(static_cast<std::size_t>(nsat) * epochs);
     for (int s = 0; s < nsat; ++s)
-        for (int j = 0; j < snodes; ++j)
-            node_states[static_cast<std::size_t>(s) * snodes + j] = kepler_state_ecef(sats_[s]->orbit, gps_add_s(draw.t0, j * hs));
-    const double h = campaign_.cone_node_step_s;
-    const int nodes = static_cast<int>(std::ceil(draw.window_s / h)) + 2;
-
-    // Receiver: the two-body orbit of the separation state (drag and J2 move it by far less than the
-    // visibility geometry resolves over one orbit; the SIL estimator has them).
-    // The receiver's states at the same nodes (Kepler's equation), Hermite in between: the fourth derivative of a
-    // 200 km orbit is omega^4 r ~ 1.3e-5 m/s^4, so the error is below h^4/384 * 1.3e-5 = 4 cm for h = 60 s.
-    const OrbitState rx0{draw.init.state.r_eci_m, draw.init.state.v_eci_m_s};
-    const KeplerElements el0 = state_to_elements(rx0, kEarthGm);
-    std::vector<OrbitState> rx_nodes(static_cast<std::size_t>(nodes));
-    for (int j = 0; j < nodes; ++j) rx_nodes[j] = elements_to_state(kepler_advance(el0, j * h, kEarthGm), kEarthGm);
-
-    // Cone axis in ECI for the momentum case: K = R_IB J omega_b, turned to -K when omega_x < 0 (alpha_k > 90 deg,
-    // the axis then precesses about -K at 180 deg - alpha_k).
-    Eigen::Vector3d k_eci = Eigen::Vector3d::UnitX();
-    if (axis == ConeAxis::Momentum) {
-        const Eigen::Matrix3d r_ib = draw.init.state.q_ib.toRotationMatrix();
-        const Eigen::Vector3d k_b = draw.init.inertia * draw.init.state.omega_b;
-        k_eci = r_ib * k_b;
-        if (draw.init.state.omega_b.x() < 0.0) k_eci = -k_eci;
-        if (k_eci.norm() == 0.0) k_eci = r_ib * Eigen::Vector3d::UnitX();  // at rest: the body axis itself
-        k_eci.normalize();
-    }
-
-    // Cosine of the angle between the cone axis and each line of sight; kBlockedCos where the Earth (with the
-    // grazing margin) blocks it or the satellite is beyond the antenna's limit (no cone can contain it).
-    const double cos_limit = std::cos(antenna_limit_rad_);
-    const double m = sil_.meas.grazing_margin_m;
-    const bool blockage = sil_.meas.earth_blockage;
-    const Eigen::Vector3d inv_axes(1.0 / (kWgs84A + m), 1.0 / (kWgs84A + m), 1.0 / (kWgs84A * (1.0 - kWgs84F) + m));
-    cosines.assign(static_cast<std::size_t>(nsat) * epochs, kBlockedCos);
-    for (int e = 0; e < epochs; ++e) {
-        const double t = e * step;
-        const int j = std::min(static_cast<int>(t / h), nodes - 2);
-        const double tau = (t - j * h) / h;
-        const double tau2 = tau * tau, tau3 = tau2 * tau;
-        const double h00 = 2 * tau3 - 3 * tau2 + 1, h10 = (tau3 - 2 * tau2 + tau) * h, h01 = -2 * tau3 + 3 * tau2,
-                     h11 = (tau3 - tau2) * h;
-        // Derivatives of the Hermite basis (for the receiver's velocity, the aero cone axis).
-        const double d00 = (6 * tau2 - 6 * tau) / h, d10 = 3 * tau2 - 4 * tau + 1, d01 = (-6 * tau2 + 6 * tau) / h,
-                     d11 = 3 * tau2 - 2 * tau;
-        const OrbitState& n0 = rx_nodes[j];
-        const OrbitState& n1 = rx_nodes[j + 1];
-        OrbitState rx;
-        rx.r_m = h00 * n0.r_m + h10 * n0.v_m_s + h01 * n1.r_m + h11 * n1.v_m_s;
-        rx.v_m_s = d00 * n0.r_m + d10 * n0.v_m_s + d01 * n1.r_m + d11 * n1.v_m_s;
-        const double theta = earth_rotation_angle(t, draw.theta0_rad);
-        const Eigen::Matrix3d c2e = eci_to_ecef(theta);
-        const StateEcef rx_e = eci_to_ecef_state(rx.r_m, rx.v_m_s, theta);
-        Eigen::Vector3d axis_e;
-        if (axis == ConeAxis::Momentum) {
-            axis_e = c2e * k_eci;
-        } else {
-            // Velocity relative to the air: the Earth-fixed velocity when the atmosphere co-rotates.
-            axis_e = physics_.dynamics.corotating_atmosphere ? rx_e.v_m_s : Eigen::Vector3d(c2e * rx.v_m_s);
-            axis_e.normalize();
-        }
-        // Height for earth_occultation's below-the-margin rule (|r| less the ellipsoid radius: within 10 m).
-        const double height = approx_ellipsoidal_height_m(rx_e.r_m);
-        const Eigen::Vector3d p_mapped = rx_e.r_m.cwiseProduct(inv_axes);
-        const bool above_margin = p_mapped.squaredNorm() > 1.0;
-        const OccultationGate gate(rx_e.r_m, height, m);
-        const int js = std::min(static_cast<int>(t / hs), snodes - 2);
-        const double us = (t - js * hs) / hs, us2 = us * us, us3 = us2 * us;
-        const double g00 = 2 * us3 - 3 * us2 + 1, g10 = (us3 - 2 * us2 + us) * hs, g01 = -2 * us3 + 3 * us2,
-                     g11 = (us3 - us2) * hs;
-        for (int s = 0; s < nsat; ++s) {
-            const StateEcef& a = node_states[static_cast<std::size_t>(s) * snodes + js];
-            const StateEcef& b = node_states[static_cast<std::size_t>(s) * snodes + js + 1];
-            const Eigen::Vector3d r_sv = g00 * a.r_m + g10 * a.v_m_s + g01 * b.r_m + g11 * b.v_m_s;
-            const Eigen::Vector3d los = r_sv - rx_e.r_m;
-            const double c = axis_e.dot(los) / los.norm();
-            float out = kBlockedCos;
-            if (c > cos_limit) {
-                // A ray leaving a point outside the inflated ellipsoid and moving away from its centre in the
-                // mapped (unit-sphere) coordinates cannot meet it: exact shortcut; otherwise sim/gnss decides.
-                // Without [gnss] earth_blockage every line of sight counts as clear (the paper's cone alone).
-                const bool clear = !blockage || (above_margin && p_mapped.dot(los.cwiseProduct(inv_axes)) >= 0.0) ||
-                                   gate.clear(r_sv);
-                if (clear) out = static_cast<float>(std::min(1.0, c));
-            }
-            cosines[static_cast<std::size_t>(s) * epochs + e] = out;
-        }
-    }
+        for (int e = 0; e < epochs; ++e) out[static_cast<std::size_t>(s) * epochs + e] = geo.value(s, e);
+    return out;
 }
 
 ConeOutcome ConeEstimator::evaluate(const TrialDraw& draw) const

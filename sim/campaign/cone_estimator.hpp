@@ -67,6 +67,11 @@ struct ConeOutcome {
 std::array<double, kOutcomes> critical_half_angles(const std::vector<float>& angles, int satellites, int epochs,
                                                    const std::array<int, kModes>& window_epochs);
 
+// The same search on cosines (kConeBlockedCos, -2, where blocked): the six results as the critical cones'
+// cosines, kConeBlockedCos where no cone works. Exposed for tests.
+std::array<float, kOutcomes> critical_cosines(const std::vector<float>& cosines, int satellites, int epochs,
+                                              const std::array<int, kModes>& window_epochs);
+
 class ConeEstimator {
 public:
     ConeEstimator(const TrialConfig& physics, const SilConfig& sil, const CampaignConfig& campaign);
@@ -103,7 +108,6 @@ public:
     int satellites() const { return static_cast<int>(sats_.size()); }
 
 private:
-    void fill_cone_cosines(const TrialDraw& draw, ConeAxis axis, std::vector<float>& out) const;
     TrialConfig physics_;
     SilConfig sil_;
     CampaignConfig campaign_;

@@ -30,14 +30,19 @@ struct StateEcef {
 };
 
 // ECI position/velocity to ECEF (transport term omega x r included in the velocity).
-inline StateEcef eci_to_ecef_state(const Eigen::Vector3d& r_eci, const Eigen::Vector3d& v_eci, double theta_rad)
+// rot: eci_to_ecef(theta) of the same instant (for a caller that needs the matrix too: one sincos, not two).
+inline StateEcef eci_to_ecef_state(const Eigen::Vector3d& r_eci, const Eigen::Vector3d& v_eci, const Eigen::Matrix3d& rot)
 {
-    const Eigen::Matrix3d rot = eci_to_ecef(theta_rad);
     const Eigen::Vector3d w(0.0, 0.0, constants::kEarthRate);
     StateEcef out;
     out.r_m = rot * r_eci;
     out.v_m_s = rot * v_eci - w.cross(out.r_m);
     return out;
+}
+
+inline StateEcef eci_to_ecef_state(const Eigen::Vector3d& r_eci, const Eigen::Vector3d& v_eci, double theta_rad)
+{
+    return eci_to_ecef_state(r_eci, v_eci, eci_to_ecef(theta_rad));
 }
 
 struct Geodetic {
