@@ -93,7 +93,14 @@ std::array<float, kOutcomes> critical_cosines(const std::vector<float>& cosines,
         const float* a = cosines.data() + static_cast<std::size_t>(s) * epochs;
         for (int r0 = 0; r0 < epochs;) {
             if (!(a[r0] > kBlockedCos)) {
+                // Mostly blocked: skip eight at a time (a fixed-length test the compiler turns into vector code).
                 ++r0;
+                while (r0 + 8 <= epochs) {
+                    bool any = false;
+                    for (int k = 0; k < 8; ++k) any |= a[r0 + k] > kBlockedCos;
+                    if (any) break;
+                    r0 += 8;
+                }
                 continue;
             }
             int r1 = r0 + 1;

@@ -73,7 +73,7 @@ void fill_needed_cone_values(const ConeGeometry& geo, const std::array<int, kMod
     // below the antenna limit's cosine (blocked in any case).
     const double needed = std::max(geo.cos_limit(), tau - 1e-6);
     // A computed value below tau is not needed either: it is lowered to blocked, which shortens the runs the
-    // search visits. (The samples and the tau window keep theirs: they may be needed as they are.)
+    // search visits (the samples' and the tau window's too, below).
     const float tau_keep = static_cast<float>(tau);
     constexpr double kRound = 1e-9;  // the cosines' own rounding, far above double precision
     for (int s = 0; s < S; ++s) {
@@ -94,6 +94,14 @@ void fill_needed_cone_values(const ConeGeometry& geo, const std::array<int, kMod
                 ++computed;
             }
         }
+    }
+    for (int s = 0; s < S; ++s) {
+        float* a = out.data() + static_cast<std::size_t>(s) * E;
+        auto lower = [&](int e) {
+            if (a[e] < tau_keep) a[e] = kConeBlockedCos;
+        };
+        for (int i = 0; i < nc; ++i) lower(coarse_epoch(i));
+        for (int e = t_best; e < t_best + window; ++e) lower(e);
     }
     if (stats) stats->computed = computed;
 }
