@@ -6,7 +6,9 @@ set -u
 build=${1:?build dir}
 echo "# SepNav benchmarks on $(uname -m), $(nproc) cores, $(date -u +%Y-%m-%dT%H:%MZ)"
 rc=0
-for b in fsw fsw_epoch sim gnss sil campaign hil replay pil; do
+# The reproduction's quick plan here (the full plan takes minutes: tools/bench/reproduce_bench.sh BUILD by hand).
+export REPRODUCE_BENCH_PLAN=${REPRODUCE_BENCH_PLAN:-quick}
+for b in fsw fsw_epoch sim gnss sil campaign hil replay pil reproduce; do
   s="$(dirname "$0")/${b}_bench.sh"
   [ -x "$s" ] || continue
   echo "## $b"
