@@ -1,6 +1,8 @@
 #include "gnss/ephemeris_glonass.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "environment/constants.hpp"
@@ -85,31 +87,30 @@ GlonassTrack::GlonassTrack(const GlonassEphemeris& eph, double step_s, double sp
 {
     check_step(step_s);
     validate(eph);
-    const int n = static_cast<int>(std::ceil(span_s / step_s));
-    for (int dir = 0; dir < 2; ++dir) {
-        std::vector<Eigen::Vector3d>& rs = dir == 0 ? r_fwd_ : r_bwd_;
-        std::vector<Eigen::Vector3d>& vs = dir == 0 ? v_fwd_ : v_bwd_;
-        Eigen::Vector3d r = eph.pos_m, v = eph.vel_m_s;
-        rs.push_back(r);
-        vs.push_back(v);
-        for (int k = 0; k < n; ++k) {
-            glonass_rk4_step(r, v, eph.acc_m_s2, dir == 0 ? step_s : -step_s);
-            rs.push_back(r);
-            vs.push_back(v);
-        }
-    }
+    last_node_ = static_cast<size_t>(std::max(0, static_cast<int>(std::ceil(span_s / step_s))));
+    for (auto* nodes : {&r_fwd_, &v_fwd_, &r_bwd_, &v_bwd_}) nodes->reserve(last_node_ + 1);
+    r_fwd_.push_back(eph.pos_m);
+    v_fwd_.push_back(eph.vel_m_s);
+    r_bwd_.push_back(eph.pos_m);
+    v_bwd_.push_back(eph.vel_m_s);
 }
 
 GlonassSatState GlonassTrack::state(const GpsTime& t) const
 {
     const double dt = gps_diff_s(t, GpsTime{eph_.week, eph_.tb_tow_s});
-    const std::vector<Eigen::Vector3d>& rs = dt >= 0.0 ? r_fwd_ : r_bwd_;
-    const std::vector<Eigen::Vector3d>& vs = dt >= 0.0 ? v_fwd_ : v_bwd_;
+    std::vector<Eigen::Vector3d>& rs = dt >= 0.0 ? r_fwd_ : r_bwd_;
+    std::vector<Eigen::Vector3d>& vs = dt >= 0.0 ? v_fwd_ : v_bwd_;
     const double adt = std::fabs(dt);
     size_t k = static_cast<size_t>(std::floor(adt / step_));
-    if (k >= rs.size()) {
-        // Beyond the precomputed span: integrate on from the last node (rare; the ephemeris is then stale).
-        k = rs.size() - 1;
+    if (k > last_node_) {
+        // Beyond the span: integrate on from its last node (rare; the ephemeris is then stale).
+        k = last_node_;
+    }
+    while (rs.size() <= k) {
+        Eigen::Vector3d r = rs.back(), v = vs.back();
+        glonass_rk4_step(r, v, eph_.acc_m_s2, dt >= 0.0 ? step_ : -step_);
+        rs.push_back(r);
+        vs.push_back(v);
     }
     Eigen::Vector3d r = rs[k], v = vs[k];
     double rest = adt - static_cast<double>(k) * step_;
@@ -124,8 +125,9 @@ GlonassSatState GlonassTrack::state(const GpsTime& t) const
     return clock_part(eph_, dt, s);
 }
 
-std::vector<GlonassEphemeris> make_glonass_ephemerides(const SatelliteRecord& sat, const GpsTime& t_start,
-                                                       const GpsTime& t_end, const GlonassEphemerisOptions& opt)
+GlonassEphemerisChain::GlonassEphemerisChain(const SatelliteRecord& sat, const GpsTime& t_start, const GpsTime& t_end,
+                                             const GlonassEphemerisOptions& opt)
+    : sat_(sat), opt_(opt)
 {
     check_step(opt.step_s);
     if (!(opt.tb_interval_s >= 60.0 && opt.tb_interval_s <= 7200.0))
@@ -143,43 +145,64 @@ std::vector<GlonassEphemeris> make_glonass_ephemerides(const SatelliteRecord& sa
     const double phase = opt.tb_phase_s + (opt.tb_on_utc ? static_cast<double>(gps_minus_utc_at(t_start)) : 0.0);
     const double k0 = std::floor((t_start.tow_s - phase + half) / opt.tb_interval_s);
     GpsTime tb = gps_add_s(week_start, phase + k0 * opt.tb_interval_s);
-
-    const StateEcef s0 = kepler_state_ecef(sat.orbit, tb);
-    Eigen::Vector3d r = s0.r_m, v = s0.v_m_s;
-    std::vector<GlonassEphemeris> out;
-    auto acc_at = [&](const Eigen::Vector3d& pos, const GpsTime& when) -> Eigen::Vector3d {
-        return opt.luni_solar ? luni_solar_acceleration_ecef(pos, when) : Eigen::Vector3d::Zero();
-    };
-    Eigen::Vector3d acc = acc_at(r, tb);
-    const int half_steps = static_cast<int>(std::ceil(half / opt.step_s));
-    const double h = half / half_steps;
+    // Every tb of the span up front (time arithmetic only): the last is the first whose interval reaches t_end.
     while (true) {
-        GlonassEphemeris e;
-        e.slot = sat.id;
-        e.freq_channel = sat.freq_channel;
-        e.week = tb.week;
-        e.tb_tow_s = tb.tow_s;
-        e.pos_m = r;
-        e.vel_m_s = v;
-        e.acc_m_s2 = acc;
-        const double dt_clock = gps_diff_s(tb, sat.orbit.t_ref);
-        e.tau_n_s = -(sat.clock_af0_s + sat.clock_af1 * dt_clock);
-        e.gamma_n = sat.clock_af1;
-        e.tau_gps_s = opt.tau_gps_s;
-        e.health = sat.health;
-        out.push_back(e);
+        tbs_.push_back(tb);
         if (gps_diff_s(tb, t_end) + half > 0.0) break;
-        // Integrate to the interval boundary with this tb's acceleration, then on to the next tb with the next
-        // one's (its value at the next tb, estimated from the state there by a first predictor pass).
-        for (int k = 0; k < half_steps; ++k) glonass_rk4_step(r, v, acc, h);
-        const GpsTime tb_next = gps_add_s(tb, opt.tb_interval_s);
-        Eigen::Vector3d r_pred = r, v_pred = v;
-        for (int k = 0; k < half_steps; ++k) glonass_rk4_step(r_pred, v_pred, acc, h);
-        const Eigen::Vector3d acc_next = acc_at(r_pred, tb_next);
-        for (int k = 0; k < half_steps; ++k) glonass_rk4_step(r, v, acc_next, h);
-        acc = acc_next;
-        tb = tb_next;
+        tb = gps_add_s(tb, opt.tb_interval_s);
     }
+    half_steps_ = static_cast<int>(std::ceil(half / opt.step_s));
+    h_ = half / half_steps_;
+}
+
+Eigen::Vector3d GlonassEphemerisChain::acc_at(const Eigen::Vector3d& pos, const GpsTime& when) const
+{
+    return opt_.luni_solar ? luni_solar_acceleration_ecef(pos, when) : Eigen::Vector3d::Zero();
+}
+
+GlonassEphemeris GlonassEphemerisChain::next()
+{
+    if (made_ >= count()) throw std::logic_error("GlonassEphemerisChain::next: past the last tb of the span");
+    const GpsTime& tb = tbs_[static_cast<size_t>(made_)];
+    if (made_ == 0) {
+        const StateEcef s0 = kepler_state_ecef(sat_.orbit, tb);
+        r_ = s0.r_m;
+        v_ = s0.v_m_s;
+        acc_ = acc_at(r_, tb);
+    } else {
+        // Integrate from the previous tb to the interval boundary with its acceleration, then on to this tb with
+        // this one's (its value here, estimated from the state here by a first predictor pass).
+        for (int k = 0; k < half_steps_; ++k) glonass_rk4_step(r_, v_, acc_, h_);
+        Eigen::Vector3d r_pred = r_, v_pred = v_;
+        for (int k = 0; k < half_steps_; ++k) glonass_rk4_step(r_pred, v_pred, acc_, h_);
+        const Eigen::Vector3d acc_next = acc_at(r_pred, tb);
+        for (int k = 0; k < half_steps_; ++k) glonass_rk4_step(r_, v_, acc_next, h_);
+        acc_ = acc_next;
+    }
+    ++made_;
+    GlonassEphemeris e;
+    e.slot = sat_.id;
+    e.freq_channel = sat_.freq_channel;
+    e.week = tb.week;
+    e.tb_tow_s = tb.tow_s;
+    e.pos_m = r_;
+    e.vel_m_s = v_;
+    e.acc_m_s2 = acc_;
+    const double dt_clock = gps_diff_s(tb, sat_.orbit.t_ref);
+    e.tau_n_s = -(sat_.clock_af0_s + sat_.clock_af1 * dt_clock);
+    e.gamma_n = sat_.clock_af1;
+    e.tau_gps_s = opt_.tau_gps_s;
+    e.health = sat_.health;
+    return e;
+}
+
+std::vector<GlonassEphemeris> make_glonass_ephemerides(const SatelliteRecord& sat, const GpsTime& t_start,
+                                                       const GpsTime& t_end, const GlonassEphemerisOptions& opt)
+{
+    GlonassEphemerisChain chain(sat, t_start, t_end, opt);
+    std::vector<GlonassEphemeris> out;
+    out.reserve(static_cast<size_t>(chain.count()));
+    while (chain.made() < chain.count()) out.push_back(chain.next());
     return out;
 }
 

@@ -48,7 +48,9 @@ GlonassSatState glonass_ephemeris_state(const GlonassEphemeris& eph, const GpsTi
 
 // Fast propagation for one ephemeris: RK4 nodes at tb + k*step over +-span are integrated once; a query takes
 // the node nearest tb-side and one partial RK4 step, which is the same scheme as integrating from tb with that
-// step and a final shorter one.
+// step and a final shorter one. The nodes are integrated when a query first reaches them (each direction is one
+// sequential integration, so a node is the same doubles whenever it is made): a track queried only near tb, or
+// on one side, costs only that. state() is const but fills the node cache, so one track serves one thread.
 class GlonassTrack {
 public:
     explicit GlonassTrack(const GlonassEphemeris& eph, double step_s = 10.0, double span_s = 1200.0);
@@ -58,7 +60,8 @@ public:
 private:
     GlonassEphemeris eph_;
     double step_;
-    std::vector<Eigen::Vector3d> r_fwd_, v_fwd_, r_bwd_, v_bwd_;  // index k: tb +/- k*step
+    size_t last_node_ = 0;  // nodes 0..last_node_ each way cover the span
+    mutable std::vector<Eigen::Vector3d> r_fwd_, v_fwd_, r_bwd_, v_bwd_;  // index k: tb +/- k*step, as far as made
 };
 
 struct GlonassEphemerisOptions {
@@ -75,6 +78,34 @@ struct GlonassEphemerisOptions {
 // Earth-fixed state; each following one is that state integrated on by the ICD equations, with each interval's
 // own luni-solar acceleration over its half of the gap, so the ephemerides are samples of one trajectory and
 // switching between them at interval boundaries is continuous to the RK4 error.
+//
+// The chain one tb at a time, so a trial that stops early integrates only as far as it got (issue 15.2): next()
+// integrates on from the previous tb, the same operations in the same order as the whole chain, so the k-th
+// ephemeris is the same doubles however far the chain is taken. The tb times are all known at construction.
+// Throws GnssInputError on a bad step, interval or span.
+class GlonassEphemerisChain {
+public:
+    GlonassEphemerisChain(const SatelliteRecord& sat, const GpsTime& t_start, const GpsTime& t_end,
+                          const GlonassEphemerisOptions& opt = {});
+    int count() const { return static_cast<int>(tbs_.size()); }  // ephemerides of the span
+    int made() const { return made_; }                           // returned by next() so far
+    const std::vector<GpsTime>& tbs() const { return tbs_; }
+    // The ephemeris at tbs()[made()]; throws std::logic_error past the last one.
+    GlonassEphemeris next();
+
+private:
+    Eigen::Vector3d acc_at(const Eigen::Vector3d& pos, const GpsTime& when) const;
+
+    SatelliteRecord sat_;
+    GlonassEphemerisOptions opt_;
+    std::vector<GpsTime> tbs_;
+    int half_steps_ = 0;  // RK4 steps over half an interval
+    double h_ = 0.0;      // their length
+    int made_ = 0;
+    Eigen::Vector3d r_ = Eigen::Vector3d::Zero(), v_ = Eigen::Vector3d::Zero(), acc_ = Eigen::Vector3d::Zero();
+};
+
+// The whole chain at once.
 std::vector<GlonassEphemeris> make_glonass_ephemerides(const SatelliteRecord& sat, const GpsTime& t_start,
                                                        const GpsTime& t_end,
                                                        const GlonassEphemerisOptions& opt = {});

@@ -74,10 +74,10 @@ EphemerisStore::EphemerisStore(const StoreConstellations& c, const std::vector<S
     for (const SatelliteRecord& s : glonass.sats) {
         if (s.system != GnssSystem::Glonass)
             throw GnssInputError("GLONASS constellation holds a non-GLONASS satellite");
-        glo_[s.id] = make_glonass_ephemerides(s, t_start, t_end, opt.glonass);
-        for (const GlonassEphemeris& e : glo_[s.id])
-            tracks_[s.id].push_back(std::make_shared<const GlonassTrack>(e, opt.glonass.step_s,
-                                                                         0.5 * opt.glonass.tb_interval_s + 60.0));
+        GloSlot slot{GlonassEphemerisChain(s, t_start, t_end, opt.glonass), {}};
+        slot.tracks.resize(static_cast<size_t>(slot.chain.count()));
+        glo_slots_.insert_or_assign(s.id, std::move(slot));
+        glo_[s.id].clear();  // (build_grids reserves it)
     }
     const double ki = opt.kepler_toe_interval_s;
     if ((c.galileo || c.beidou) && !(ki >= 600.0 && ki <= 14400.0 && std::fmod(ki, 60.0) == 0.0))
@@ -137,7 +137,6 @@ void grid_of(const std::vector<T>& v, RefTime ref, GpsTime& first, double& step)
 }
 
 GpsTime gps_ref(const GpsEphemeris& e) { return GpsTime{e.week, e.toe_s}; }
-GpsTime glo_ref(const GlonassEphemeris& e) { return GpsTime{e.week, e.tb_tow_s}; }
 GpsTime kep_ref(const KeplerEphemeris& e) { return from_system_time(e.system, e.week, e.toe_s); }
 
 }  // namespace
@@ -155,7 +154,18 @@ void EphemerisStore::build_grids()
         }
     };
     fill(gps_, gps_grid_, gps_ref);
-    fill(glo_, glo_grid_, glo_ref);
+    // GLONASS: the grid of the chain's tb times (its data sets are made later, into the reserved list).
+    for (auto& [id, slot] : glo_slots_) {
+        const std::vector<GpsTime>& tbs = slot.chain.tbs();
+        if (id < 0 || id > 1024 || tbs.empty()) continue;
+        std::vector<GlonassEphemeris>& list = glo_[id];
+        list.reserve(tbs.size());
+        if (glo_grid_.size() <= static_cast<size_t>(id)) glo_grid_.resize(static_cast<size_t>(id) + 1);
+        Grid& g = glo_grid_[static_cast<size_t>(id)];
+        g.list = &list;
+        g.count = static_cast<int>(tbs.size());
+        grid_of(tbs, [](const GpsTime& t) { return t; }, g.first, g.step_s);
+    }
     fill(gal_, gal_grid_, kep_ref);
     fill(bds_, bds_grid_, kep_ref);
 }
@@ -185,10 +195,30 @@ const GlonassEphemeris* EphemerisStore::glonass_at(int slot, const GpsTime& t) c
 {
     const Grid* g = (slot >= 0 && static_cast<size_t>(slot) < glo_grid_.size()) ? &glo_grid_[static_cast<size_t>(slot)] : nullptr;
     if (!g || !g->list) return nullptr;
-    const auto& list = *static_cast<const std::vector<GlonassEphemeris>*>(g->list);
     const double half = 0.5 * opt_.glonass.tb_interval_s;
-    const int k = g->step_s > 0.0 ? nearest_on_grid(*g, t, half) : nearest(list, t, half, glo_ref);
-    return k < 0 ? nullptr : &list[static_cast<size_t>(k)];
+    const int k = g->step_s > 0.0 ? nearest_on_grid(*g, t, half)
+                                  : nearest(glo_slots_.at(slot).chain.tbs(), t, half, [](const GpsTime& tb) { return tb; });
+    if (k < 0) return nullptr;
+    // Already made (the usual case): no map lookup on the per-epoch path.
+    const auto& list = *static_cast<const std::vector<GlonassEphemeris>*>(g->list);
+    return static_cast<size_t>(k) < list.size() ? &list[static_cast<size_t>(k)]
+                                                : &glonass_made_through(slot, static_cast<size_t>(k));
+}
+
+const GlonassEphemeris& EphemerisStore::glonass_made_through(int slot, size_t k) const
+{
+    std::vector<GlonassEphemeris>& list = glo_.at(slot);
+    GlonassEphemerisChain& chain = glo_slots_.at(slot).chain;
+    // Within the capacity reserved for the chain's count: no reallocation, the pointers given out stay valid.
+    while (list.size() <= k) list.push_back(chain.next());
+    return list[k];
+}
+
+const std::map<int, std::vector<GlonassEphemeris>>& EphemerisStore::glonass() const
+{
+    for (const auto& [slot, s] : glo_slots_)
+        if (s.chain.count() > 0) glonass_made_through(slot, static_cast<size_t>(s.chain.count() - 1));
+    return glo_;
 }
 
 const KeplerEphemeris* EphemerisStore::kepler_at(GnssSystem system, int prn, const GpsTime& t) const
@@ -253,7 +283,9 @@ SatTruthState EphemerisStore::state_of(int slot, const GlonassEphemeris& e, cons
     const auto& list = glo_.at(slot);
     const size_t k = static_cast<size_t>(&e - list.data());
     if (k >= list.size()) throw GnssInputError("GLONASS data set not of slot " + std::to_string(slot));
-    const GlonassSatState s = tracks_.at(slot)[k]->state(t);
+    std::shared_ptr<const GlonassTrack>& track = glo_slots_.at(slot).tracks[k];
+    if (!track) track = std::make_shared<const GlonassTrack>(e, opt_.glonass.step_s, 0.5 * opt_.glonass.tb_interval_s + 60.0);
+    const GlonassSatState s = track->state(t);
     SatTruthState out;
     out.pos_m = s.pos_m;
     out.vel_m_s = s.vel_m_s;

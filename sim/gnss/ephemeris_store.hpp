@@ -2,6 +2,12 @@
 // 2 h, generated over the trial span from the constellations, with the selection of the ephemeris in force at a
 // time, and the trial's Galileo / BeiDou time offsets from GPS time. The simulator's truth satellite states are
 // computed from exactly these ephemerides (the same ones the publisher sends to the fsw).
+//
+// GLONASS is made as far as it is asked for (issue 15.2: a campaign's trial usually stops before its window ends):
+// a slot's RK4 chain is taken on to the latest tb a query needs, and a data set's track is made on its first
+// query. The chain is sequential, so every data set and state is the same doubles as with the whole span made up
+// front. The const queries fill these caches, so a store (and its copies, which share the tracks) serves one
+// thread.
 #pragma once
 
 #include <map>
@@ -49,7 +55,7 @@ public:
     EphemerisStore() = default;
     // Copies rebuild the flat lookup (it points into the maps); moves keep it (map nodes do not move).
     EphemerisStore(const EphemerisStore& o)
-        : opt_(o.opt_), gps_(o.gps_), glo_(o.glo_), gal_(o.gal_), bds_(o.bds_), tracks_(o.tracks_),
+        : opt_(o.opt_), gps_(o.gps_), glo_(o.glo_), gal_(o.gal_), bds_(o.bds_), glo_slots_(o.glo_slots_),
           offsets_(o.offsets_)
     {
         build_grids();
@@ -62,7 +68,7 @@ public:
             glo_ = o.glo_;
             gal_ = o.gal_;
             bds_ = o.bds_;
-            tracks_ = o.tracks_;
+            glo_slots_ = o.glo_slots_;
             offsets_ = o.offsets_;
             gps_grid_.clear();
             glo_grid_.clear();
@@ -84,7 +90,8 @@ public:
                    const GpsTime& t_start, const GpsTime& t_end, const EphemerisStoreOptions& opt = {});
 
     const std::map<int, std::vector<GpsEphemeris>>& gps() const { return gps_; }
-    const std::map<int, std::vector<GlonassEphemeris>>& glonass() const { return glo_; }
+    // Every GLONASS data set of the span (makes the chains to their ends).
+    const std::map<int, std::vector<GlonassEphemeris>>& glonass() const;
     const std::map<int, std::vector<KeplerEphemeris>>& galileo() const { return gal_; }
     const std::map<int, std::vector<KeplerEphemeris>>& beidou() const { return bds_; }
     const std::vector<SystemTimeOffset>& time_offsets() const { return offsets_; }
@@ -117,16 +124,24 @@ private:
         double step_s = 0.0;
         int count = 0;
     };
+    // A GLONASS slot: its chain, taken as far as made (glo_'s list, reserved to the chain's count so pointers into
+    // it stay valid), and the tracks of the data sets made so far, each made on its first query.
+    struct GloSlot {
+        GlonassEphemerisChain chain;
+        std::vector<std::shared_ptr<const GlonassTrack>> tracks;  // index: data set; nullptr: not queried yet
+    };
     static int nearest_on_grid(const Grid& g, const GpsTime& t, double half);
     void build_grids();
+    // glo_[slot] made through entry k (k < the chain's count).
+    const GlonassEphemeris& glonass_made_through(int slot, size_t k) const;
     void add_kepler(const Constellation& c, GnssSystem system, const GpsTime& t_start, const GpsTime& t_end);
 
     EphemerisStoreOptions opt_;
     std::vector<Grid> gps_grid_, glo_grid_, gal_grid_, bds_grid_;  // index: PRN / slot
     std::map<int, std::vector<GpsEphemeris>> gps_;
-    std::map<int, std::vector<GlonassEphemeris>> glo_;
+    mutable std::map<int, std::vector<GlonassEphemeris>> glo_;
     std::map<int, std::vector<KeplerEphemeris>> gal_, bds_;
-    std::map<int, std::vector<std::shared_ptr<const GlonassTrack>>> tracks_;
+    mutable std::map<int, GloSlot> glo_slots_;
     std::vector<SystemTimeOffset> offsets_;
 };
 
