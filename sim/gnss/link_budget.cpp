@@ -39,11 +39,8 @@ void validate(const LinkBudgetConfig& c)
     in(c.noise_figure_db, 0.0, 20.0, "noise_figure_db");
 }
 
-double carrier_to_noise_dbhz(GnssSystem system, double range_m, double gain_dbic, const LinkBudgetConfig& c,
-                             bool high_orbit, int signal)
+LinkReference link_reference(GnssSystem system, const LinkBudgetConfig& c, bool high_orbit, int signal)
 {
-    if (!(range_m > 0.0 && std::isfinite(range_m)))
-        throw GnssInputError("link budget: range " + std::to_string(range_m) + " m is not positive");
     double p_min = c.gps_min_power_dbw, radius = c.gps_orbit_radius_m;
     switch (system) {
     case GnssSystem::Gps: break;
@@ -62,9 +59,21 @@ double carrier_to_noise_dbhz(GnssSystem system, double range_m, double gain_dbic
         radius = high_orbit ? c.beidou_geo_radius_m : c.beidou_meo_radius_m;
         break;
     }
-    const double r_ref = reference_range_m(radius, c.reference_elevation_deg);
-    const double received = p_min + 20.0 * std::log10(r_ref / range_m) + gain_dbic;
+    return LinkReference{p_min, reference_range_m(radius, c.reference_elevation_deg)};
+}
+
+double carrier_to_noise_dbhz(const LinkReference& ref, double range_m, double gain_dbic, const LinkBudgetConfig& c)
+{
+    if (!(range_m > 0.0 && std::isfinite(range_m)))
+        throw GnssInputError("link budget: range " + std::to_string(range_m) + " m is not positive");
+    const double received = ref.min_power_dbw + 20.0 * std::log10(ref.reference_range_m / range_m) + gain_dbic;
     return received - (c.noise_density_dbw_hz + c.noise_figure_db);
+}
+
+double carrier_to_noise_dbhz(GnssSystem system, double range_m, double gain_dbic, const LinkBudgetConfig& c,
+                             bool high_orbit, int signal)
+{
+    return carrier_to_noise_dbhz(link_reference(system, c, high_orbit, signal), range_m, gain_dbic, c);
 }
 
 }  // namespace sepnav

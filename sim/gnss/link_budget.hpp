@@ -40,6 +40,18 @@ double reference_range_m(double orbit_radius_m, double elevation_deg);
 // signal: gnss_obs_t SIGNAL_* (BeiDou B1I or B1C).
 double carrier_to_noise_dbhz(GnssSystem system, double range_m, double antenna_gain_dbic, const LinkBudgetConfig& cfg,
                              bool high_orbit = false, int signal = kSignalPrimary);
+
+// The same in two parts: what the formula takes from the configuration for one satellite (P_min and R_ref, fixed
+// for it: the measurement generator computes them once instead of a sincos and a sqrt every epoch), then C/N0
+// at a range from them; carrier_to_noise_dbhz is the second applied to the first.
+struct LinkReference {
+    double min_power_dbw = 0.0;
+    double reference_range_m = 0.0;
+};
+LinkReference link_reference(GnssSystem system, const LinkBudgetConfig& cfg, bool high_orbit = false,
+                             int signal = kSignalPrimary);
+double carrier_to_noise_dbhz(const LinkReference& ref, double range_m, double antenna_gain_dbic,
+                             const LinkBudgetConfig& cfg);
 void validate(const LinkBudgetConfig& cfg);
 
 }  // namespace sepnav

@@ -100,6 +100,7 @@ MeasurementGenerator::MeasurementGenerator(const EphemerisStore& eph, const Stor
             sat.high_orbit = s.orbit_type != kOrbitMeo;
             sat.signal = signal_of(s.system, cfg_.beidou_signal);
             sat.has_signal = broadcasts_tracked_signal(s, cfg_.beidou_signal);
+            sat.link = link_reference(sat.system, cfg_.link, sat.high_orbit, sat.signal);
             list.push_back(sat);
         }
         std::sort(list.begin(), list.end(), [](const Sat& a, const Sat& b) { return a.id < b.id; });
@@ -192,11 +193,10 @@ SatelliteTruth MeasurementGenerator::truth_for(Sat& s, SatStateInterpolator* int
     // Signal quantities only where a signal arrives (a satellite without the tracked signal, e.g. a BeiDou GEO for a
     // B1C receiver, is in view but never reported).
     if (!t.visible || !s.has_signal) return t;
-    t.cn0_dbhz = carrier_to_noise_dbhz(s.system, t.geometric_range_m, g.gain_dbic, cfg_.link, s.high_orbit,
-                                       s.signal) +
-                 s.fading_db;
-    t.pseudorange_sigma_m = code_noise_sigma_m(s.system, std::max(t.cn0_dbhz, 1.0), cfg_.tracking, s.signal);
-    t.doppler_sigma_hz = doppler_noise_sigma_hz(std::max(t.cn0_dbhz, 1.0), cfg_.tracking);
+    t.cn0_dbhz = carrier_to_noise_dbhz(s.link, t.geometric_range_m, g.gain_dbic, cfg_.link) + s.fading_db;
+    const TrackingSigmas sigmas = tracking_sigmas(s.system, std::max(t.cn0_dbhz, 1.0), cfg_.tracking, s.signal);
+    t.pseudorange_sigma_m = sigmas.code_m;
+    t.doppler_sigma_hz = sigmas.doppler_hz;
     t.iono_delay_m = ionosphere_delay_m(cfg_.ionosphere, in.r_ecef_m, s_rot, in.t.tow_s,
                                         carrier_frequency_hz(s.system, s.freq_channel, s.signal), iono_fraction);
     t.reported = t.visible && (t.healthy || cfg_.report_unhealthy) && t.cn0_dbhz >= cfg_.cn0_floor_dbhz;

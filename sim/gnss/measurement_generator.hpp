@@ -134,6 +134,7 @@ private:
         bool high_orbit = false;    // BeiDou IGSO / GEO (link budget reference range)
         int signal = kSignalPrimary;  // the tracked signal (gnss/signal.hpp)
         bool has_signal = true;       // the satellite broadcasts it (B1C: not the GEO or BeiDou-2 satellites)
+        LinkReference link;           // its link budget's P_min and R_ref (fixed: computed once)
         double fading_db = 0.0;
         double last_tau_s = 0.075;  // light time of the previous epoch: starts the next iteration near its root
         double last_tau_rate = 0.0; // its rate (range rate / c): extrapolated to the new epoch's first guess

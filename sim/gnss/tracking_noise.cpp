@@ -31,20 +31,41 @@ double chip_length_m(GnssSystem system, int signal)
     return constants::kSpeedOfLight / rate;
 }
 
-double code_noise_sigma_m(GnssSystem system, double cn0_dbhz, const TrackingNoiseConfig& c, int signal)
+namespace {
+
+// c/n0 in Hz from C/N0 in dB-Hz.
+double cn0_ratio(double cn0_dbhz) { return std::pow(10.0, cn0_dbhz / 10.0); }
+
+double code_sigma_at_ratio(GnssSystem system, double cn0, const TrackingNoiseConfig& c, int signal)
 {
-    const double cn0 = std::pow(10.0, cn0_dbhz / 10.0);
     const double d = c.correlator_spacing_chips;
     const double var = c.dll_bandwidth_hz * d / (2.0 * cn0) * (1.0 + 2.0 / (c.integration_time_s * cn0 * (2.0 - d)));
     return std::sqrt(var) * chip_length_m(system, signal);
 }
 
-double doppler_noise_sigma_hz(double cn0_dbhz, const TrackingNoiseConfig& c)
+double doppler_sigma_at_ratio(double cn0, const TrackingNoiseConfig& c)
 {
-    const double cn0 = std::pow(10.0, cn0_dbhz / 10.0);
     const double t = c.integration_time_s;
     return 1.0 / (2.0 * constants::kPi * t) *
            std::sqrt(4.0 * c.fll_bandwidth_hz / cn0 * (1.0 + 1.0 / (t * cn0)));
+}
+
+}  // namespace
+
+double code_noise_sigma_m(GnssSystem system, double cn0_dbhz, const TrackingNoiseConfig& c, int signal)
+{
+    return code_sigma_at_ratio(system, cn0_ratio(cn0_dbhz), c, signal);
+}
+
+double doppler_noise_sigma_hz(double cn0_dbhz, const TrackingNoiseConfig& c)
+{
+    return doppler_sigma_at_ratio(cn0_ratio(cn0_dbhz), c);
+}
+
+TrackingSigmas tracking_sigmas(GnssSystem system, double cn0_dbhz, const TrackingNoiseConfig& c, int signal)
+{
+    const double cn0 = cn0_ratio(cn0_dbhz);
+    return TrackingSigmas{code_sigma_at_ratio(system, cn0, c, signal), doppler_sigma_at_ratio(cn0, c)};
 }
 
 }  // namespace sepnav

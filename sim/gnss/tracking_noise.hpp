@@ -25,4 +25,13 @@ double chip_length_m(GnssSystem system, int signal = kSignalPrimary);
 double code_noise_sigma_m(GnssSystem system, double cn0_dbhz, const TrackingNoiseConfig& cfg, int signal = kSignalPrimary);
 double doppler_noise_sigma_hz(double cn0_dbhz, const TrackingNoiseConfig& cfg);
 
+// Both of one C/N0, its ratio 10^(C/N0/10) computed once (the measurement generator's call per signal); each the
+// same double as the function above.
+struct TrackingSigmas {
+    double code_m = 0.0;
+    double doppler_hz = 0.0;
+};
+TrackingSigmas tracking_sigmas(GnssSystem system, double cn0_dbhz, const TrackingNoiseConfig& cfg,
+                               int signal = kSignalPrimary);
+
 }  // namespace sepnav
