@@ -112,11 +112,10 @@ MeasurementGenerator::MeasurementGenerator(const EphemerisStore& eph, const Stor
     }
 }
 
-SatelliteTruth MeasurementGenerator::truth_for(Sat& s, SatStateInterpolator* interp, const ReceiverInput& in,
-                                               double dt_s, double rx_height_m, double iono_fraction) const
+void MeasurementGenerator::truth_for(SatelliteTruth& t, Sat& s, SatStateInterpolator* interp, const ReceiverInput& in,
+                                     double dt_s, double rx_height_m, double iono_fraction) const
 {
     using namespace constants;
-    SatelliteTruth t;
     t.system = s.system;
     t.id = s.id;
     t.freq_channel = s.freq_channel;
@@ -125,7 +124,7 @@ SatelliteTruth MeasurementGenerator::truth_for(Sat& s, SatStateInterpolator* int
         certainly_blocked(in.r_ecef_m, s.last_pos,
                           kLimbGateSpeedMS * std::fabs(gps_diff_s(in.t, s.last_pos_t)) + kLimbGateSlackM)) {
         t.limb_gated = true;
-        return t;
+        return;
     }
     auto state_at = [&](const GpsTime& when) {
         if (interp) return interp->state(when);
@@ -145,7 +144,7 @@ SatelliteTruth MeasurementGenerator::truth_for(Sat& s, SatStateInterpolator* int
     Eigen::Vector3d sv_pos = Eigen::Vector3d::Zero();
     for (int pass = 0; pass < 6; ++pass) {
         st = state_at(gps_add_s(in.t, -tau_ref));
-        if (!st.valid) return t;
+        if (!st.valid) return;
         tau = pass == 0 ? tau_guess : tau_ref;
         for (int k = 0; k < 10; ++k) {
             sv_pos = st.pos_m + st.vel_m_s * (tau_ref - tau);
@@ -192,7 +191,7 @@ SatelliteTruth MeasurementGenerator::truth_for(Sat& s, SatStateInterpolator* int
     t.visible = (t.earth_clear || !cfg_.earth_blockage) && t.in_antenna_pattern;
     // Signal quantities only where a signal arrives (a satellite without the tracked signal, e.g. a BeiDou GEO for a
     // B1C receiver, is in view but never reported).
-    if (!t.visible || !s.has_signal) return t;
+    if (!t.visible || !s.has_signal) return;
     t.cn0_dbhz = carrier_to_noise_dbhz(s.link, t.geometric_range_m, g.gain_dbic, cfg_.link) + s.fading_db;
     const TrackingSigmas sigmas = tracking_sigmas(s.system, std::max(t.cn0_dbhz, 1.0), cfg_.tracking, s.signal);
     t.pseudorange_sigma_m = sigmas.code_m;
@@ -200,10 +199,16 @@ SatelliteTruth MeasurementGenerator::truth_for(Sat& s, SatStateInterpolator* int
     t.iono_delay_m = ionosphere_delay_m(cfg_.ionosphere, in.r_ecef_m, s_rot, in.t.tow_s,
                                         carrier_frequency_hz(s.system, s.freq_channel, s.signal), iono_fraction);
     t.reported = t.visible && (t.healthy || cfg_.report_unhealthy) && t.cn0_dbhz >= cfg_.cn0_floor_dbhz;
-    return t;
 }
 
 GnssEpoch MeasurementGenerator::measure(const ReceiverInput& in)
+{
+    GnssEpoch ep;
+    measure(in, ep);
+    return ep;
+}
+
+void MeasurementGenerator::measure(const ReceiverInput& in, GnssEpoch& ep)
 {
     using namespace constants;
     if (!in.r_ecef_m.allFinite() || !in.v_ecef_m_s.allFinite() || !in.boresight_ecef.allFinite() ||
@@ -225,8 +230,10 @@ GnssEpoch MeasurementGenerator::measure(const ReceiverInput& in)
     const double rx_height = ecef_to_geodetic(in.r_ecef_m).height_m;
     const double iono_fraction =
         cfg_.ionosphere.enabled ? electron_content_fraction_above(cfg_.ionosphere, rx_height) : 0.0;
-    GnssEpoch ep;
     ep.receiver_time = gps_add_s(in.t, in.clock_bias_s);
+    ep.obs.clear();
+    ep.truth.clear();
+    ep.obs.reserve(sats_.size());
     ep.truth.reserve(sats_.size());
     for (size_t i = 0; i < sats_.size(); ++i) {
         Sat& s = sats_[i];
@@ -237,7 +244,8 @@ GnssEpoch MeasurementGenerator::measure(const ReceiverInput& in)
             const double phi = (cfg_.fading_tau_s > 0.0 && dt > 0.0) ? std::exp(-dt / cfg_.fading_tau_s) : 0.0;
             s.fading_db = phi * s.fading_db + std::sqrt(1.0 - phi * phi) * cfg_.fading_sigma_db * z_fade;
         }
-        SatelliteTruth t = truth_for(s, interp_.empty() ? nullptr : &interp_[i], in, dt, rx_height, iono_fraction);
+        SatelliteTruth& t = ep.truth.emplace_back();
+        truth_for(t, s, interp_.empty() ? nullptr : &interp_[i], in, dt, rx_height, iono_fraction);
         if (t.reported) {
             GnssObservation o;
             o.system = s.system;
@@ -255,10 +263,8 @@ GnssEpoch MeasurementGenerator::measure(const ReceiverInput& in)
             o.cn0_dbhz = t.cn0_dbhz;
             ep.obs.push_back(o);
         }
-        ep.truth.push_back(t);
     }
     ++epoch_count_;
-    return ep;
 }
 
 }  // namespace sepnav

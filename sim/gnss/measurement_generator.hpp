@@ -124,6 +124,9 @@ public:
     // Epochs must come in non-decreasing time (fading state advances with time). Throws GnssInputError for
     // non-finite receiver input or a zero boresight.
     GnssEpoch measure(const ReceiverInput& in);
+    // The same into `out`, whose vectors keep their capacity: a caller measuring every epoch allocates nothing
+    // after the first (its contents are replaced, not appended to).
+    void measure(const ReceiverInput& in, GnssEpoch& out);
 
 private:
     struct Sat {
@@ -143,8 +146,9 @@ private:
         GpsTime last_pos_t;
         bool have_pos = false;
     };
-    SatelliteTruth truth_for(Sat& s, SatStateInterpolator* interp, const ReceiverInput& in, double dt_s,
-                             double rx_height_m, double iono_fraction) const;
+    // Fills t, a default SatelliteTruth (in place in the epoch's list: it is some 30 doubles).
+    void truth_for(SatelliteTruth& t, Sat& s, SatStateInterpolator* interp, const ReceiverInput& in, double dt_s,
+                   double rx_height_m, double iono_fraction) const;
 
     const EphemerisStore& eph_;
     MeasurementConfig cfg_;

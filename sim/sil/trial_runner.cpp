@@ -74,7 +74,7 @@ bool TrialWorldSource::next(SourceEpoch& out)
         sent[static_cast<size_t>(id)] = e;
         return false;
     };
-    WorldEpoch ep = world_.epoch(k);
+    const WorldEpoch& ep = world_.epoch(k);
     const int64_t utime = static_cast<int64_t>(std::llround(ep.t_s * 1e6));
     out = SourceEpoch{};
     out.index = k;

@@ -157,9 +157,9 @@ TrialWorld::TrialWorld(const TrialConfig& physics, const SilConfig& sil, std::ui
     clock_ = std::make_unique<ReceiverClock>(sil.clock, TrialRng(seed ^ kStreamClock, trial_index).next_u64());
 }
 
-WorldEpoch TrialWorld::epoch(int64_t k)
+const WorldEpoch& TrialWorld::epoch(int64_t k)
 {
-    WorldEpoch w;
+    WorldEpoch& w = epoch_;  // every field is set below
     w.index = k;
     w.t_s = static_cast<double>(k) / sil_.rate_hz;
     if (w.t_s < last_t_s_) throw std::logic_error("TrialWorld::epoch: epochs must come in increasing order");
@@ -180,7 +180,7 @@ WorldEpoch TrialWorld::epoch(int64_t k)
     in.boresight_ecef = eci_to_ecef(theta) * x_eci;
     in.clock_bias_s = clock_->bias_s();
     in.clock_drift = clock_->drift();
-    w.gnss = gen_->measure(in);
+    gen_->measure(in, w.gnss);
     return w;
 }
 

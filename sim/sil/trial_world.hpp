@@ -43,8 +43,9 @@ public:
     double rate_hz() const { return sil_.rate_hz; }
     const AntennaPattern& antenna() const { return sil_.meas.antenna; }
 
-    // Epoch k (0, 1, ... num_epochs-1), in increasing order.
-    WorldEpoch epoch(int64_t k);
+    // Epoch k (0, 1, ... num_epochs-1), in increasing order. The reference is to the world's own epoch, valid until
+    // the next call: its lists are rewritten in place, so a trial's epochs allocate nothing after the first.
+    const WorldEpoch& epoch(int64_t k);
 
     // The drawn parameters of the trial, names with units, for trial_t.
     std::vector<std::pair<std::string, double>> drawn_parameters() const;
@@ -66,6 +67,7 @@ private:
     double window_s_ = 0.0;
     int64_t num_epochs_ = 0;
     double last_t_s_ = 0.0;
+    WorldEpoch epoch_;  // the latest epoch(k)
 };
 
 // Builds the constellations a SilConfig names: nominal tables, almanac files (GPS YUMA / SEM, GLONASS .agl,
