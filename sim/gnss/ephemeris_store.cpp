@@ -1,5 +1,6 @@
 #include "gnss/ephemeris_store.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -179,6 +180,31 @@ int EphemerisStore::nearest_on_grid(const Grid& g, const GpsTime& t, double half
     if (k > g.count - 1) k = g.count - 1;
     const double d = std::fabs(gps_diff_s(t, g.first) - k * g.step_s);
     return d > half + 1e-9 ? -1 : static_cast<int>(k);
+}
+
+GpsTime EphemerisStore::in_force_until(GnssSystem system, int id, const GpsTime& t) const
+{
+    const std::vector<Grid>* grids = nullptr;
+    double half = 0.0;
+    switch (system) {
+    case GnssSystem::Gps: grids = &gps_grid_; half = 0.5 * opt_.gps_toe_interval_s; break;
+    case GnssSystem::Glonass: grids = &glo_grid_; half = 0.5 * opt_.glonass.tb_interval_s; break;
+    case GnssSystem::Galileo: grids = &gal_grid_; half = 0.5 * opt_.kepler_toe_interval_s; break;
+    case GnssSystem::Beidou: grids = &bds_grid_; half = 0.5 * opt_.kepler_toe_interval_s; break;
+    }
+    if (!grids || id < 0 || static_cast<size_t>(id) >= grids->size()) return t;
+    const Grid& g = (*grids)[static_cast<size_t>(id)];
+    if (!g.list || !(g.step_s > 0.0)) return t;
+    const int k = nearest_on_grid(g, t, half);
+    if (k < 0) return t;
+    // Entry k gives way to k + 1 at half a step past its reference time, and (the last, or with half < step / 2)
+    // to nothing once more than `half` past it.
+    const double kd = static_cast<double>(k);
+    double boundary_s = kd * g.step_s + half;
+    if (k + 1 < g.count) boundary_s = std::min(boundary_s, (kd + 0.5) * g.step_s);
+    constexpr double kMarginS = 1e-3;
+    const double until_s = boundary_s - kMarginS;
+    return until_s > gps_diff_s(t, g.first) ? gps_add_s(g.first, until_s) : t;
 }
 
 const GpsEphemeris* EphemerisStore::gps_at(int prn, const GpsTime& t) const

@@ -103,6 +103,11 @@ public:
     const GpsEphemeris* gps_at(int prn, const GpsTime& t) const;
     const GlonassEphemeris* glonass_at(int slot, const GpsTime& t) const;
     const KeplerEphemeris* kepler_at(GnssSystem system, int prn, const GpsTime& t) const;
+    // A time up to which the selection above certainly gives, for every t' in [t, until], the data set it gives at
+    // t: the next boundary between reference times (or the end of the span) less 1 ms, far beyond the rounding of
+    // the selection's arithmetic (1e-10 s). t itself when there is no such promise (no data set at t, an irregular
+    // list, or a boundary within 1 ms). A caller asking every epoch (the SIL publisher) asks again only after it.
+    GpsTime in_force_until(GnssSystem system, int id, const GpsTime& t) const;
 
     SatTruthState gps_state(int prn, const GpsTime& t) const;
     SatTruthState glonass_state(int slot, const GpsTime& t) const;

@@ -67,14 +67,22 @@ bool TrialWorldSource::next(SourceEpoch& out)
     }
     const int64_t k = k_++;
     progress_.update(static_cast<double>(k));
-    auto already_sent = [](std::vector<const void*>& sent, int id, const void* e) {
-        if (id < 0) return false;
-        if (sent.size() <= static_cast<size_t>(id)) sent.resize(static_cast<size_t>(id) + 1, nullptr);
-        if (sent[static_cast<size_t>(id)] == e) return true;
-        sent[static_cast<size_t>(id)] = e;
-        return false;
-    };
     const WorldEpoch& ep = world_.epoch(k);
+    const EphemerisStore& store = world_.ephemerides();
+    // The satellite's entry (nullptr for a negative id, which is never skipped nor recorded).
+    auto entry = [](std::vector<Sent>& sent, int id) -> Sent* {
+        if (id < 0) return nullptr;
+        if (sent.size() <= static_cast<size_t>(id)) sent.resize(static_cast<size_t>(id) + 1);
+        return &sent[static_cast<size_t>(id)];
+    };
+    auto still_in_force = [&](const Sent* s) { return s && s->data_set && gps_diff_s(s->until, ep.gps_time) >= 0.0; };
+    auto already_sent = [&](Sent* s, GnssSystem system, int id, const void* e) {
+        if (!s) return false;
+        const bool sent = s->data_set == e;
+        s->data_set = e;
+        s->until = store.in_force_until(system, id, ep.gps_time);
+        return sent;
+    };
     const int64_t utime = static_cast<int64_t>(std::llround(ep.t_s * 1e6));
     out = SourceEpoch{};
     out.index = k;
@@ -85,17 +93,23 @@ bool TrialWorldSource::next(SourceEpoch& out)
     for (const auto& tr : ep.gnss.truth) {
         if (!world_.assisted() && !tr.reported) continue;
         if (tr.system == GnssSystem::Gps) {
-            const GpsEphemeris* e = world_.ephemerides().gps_at(tr.id, ep.gps_time);
-            if (!e || already_sent(sent_gps_, tr.id, e)) continue;
+            Sent* s = entry(sent_gps_, tr.id);
+            if (still_in_force(s)) continue;
+            const GpsEphemeris* e = store.gps_at(tr.id, ep.gps_time);
+            if (!e || already_sent(s, tr.system, tr.id, e)) continue;
             out.add(SEPNAV_CH_GPS_EPH, to_lcm(*e, utime));
         } else if (tr.system == GnssSystem::Glonass) {
-            const GlonassEphemeris* e = world_.ephemerides().glonass_at(tr.id, ep.gps_time);
-            if (!e || already_sent(sent_glo_, tr.id, e)) continue;
+            Sent* s = entry(sent_glo_, tr.id);
+            if (still_in_force(s)) continue;
+            const GlonassEphemeris* e = store.glonass_at(tr.id, ep.gps_time);
+            if (!e || already_sent(s, tr.system, tr.id, e)) continue;
             out.add(SEPNAV_CH_GLO_EPH, to_lcm(*e, utime));
         } else {
             const bool gal = tr.system == GnssSystem::Galileo;
-            const KeplerEphemeris* e = world_.ephemerides().kepler_at(tr.system, tr.id, ep.gps_time);
-            if (!e || already_sent(gal ? sent_gal_ : sent_bds_, tr.id, e)) continue;
+            Sent* s = entry(gal ? sent_gal_ : sent_bds_, tr.id);
+            if (still_in_force(s)) continue;
+            const KeplerEphemeris* e = store.kepler_at(tr.system, tr.id, ep.gps_time);
+            if (!e || already_sent(s, tr.system, tr.id, e)) continue;
             out.add(gal ? SEPNAV_CH_GAL_EPH : SEPNAV_CH_BDS_EPH, to_lcm(*e, utime));
         }
         ++out.ephemerides;

@@ -64,8 +64,14 @@ private:
     double last_t_s_ = 0.0;      // time of the last epoch given
     double stopped_at_s_ = -1.0; // set when opt.decided ended the trial
     io::ProgressLine progress_;  // silent unless opt.progress and the trial runs long
-    // Data set last sent, by PRN / slot (the store's entries are stable for the trial, so identity is the key).
-    std::vector<const void*> sent_gps_, sent_glo_, sent_gal_, sent_bds_;
+    // Data set last sent, by PRN / slot (the store's entries are stable for the trial, so identity is the key), and
+    // the time up to which it certainly stays the one in force (EphemerisStore::in_force_until): before it the
+    // epoch's lookup would find it again, already sent, so it is skipped.
+    struct Sent {
+        const void* data_set = nullptr;
+        GpsTime until{-1, 0.0};
+    };
+    std::vector<Sent> sent_gps_, sent_glo_, sent_gal_, sent_bds_;
 };
 
 // faults and observer optional (not owned). Throws PeerLost when a peer across processes stops answering.

@@ -7,6 +7,7 @@ foreach(t
     test_gnss_beidou_b1c
     test_gnss_ephemeris_gps
     test_gnss_ephemeris_glonass
+    test_gnss_ephemeris_store_lazy
     test_gnss_ephemeris_kepler
     test_gnss_visibility_link
     test_gnss_measurements
