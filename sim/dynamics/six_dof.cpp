@@ -144,7 +144,8 @@ SixDofSample SixDofPropagator::sample() const
     s.v_eci_m_s = state_.v_eci_m_s;
     s.angle_of_attack_rad = angle_of_attack_rad();
     const double theta = earth_rotation_angle(state_.t_s, opt_.earth_rotation_angle0_rad);
-    s.altitude_m = ecef_to_geodetic(eci_to_ecef(theta) * state_.r_eci_m).height_m;
+    s.r_ecef_m = eci_to_ecef(theta) * state_.r_eci_m;
+    s.altitude_m = ecef_to_geodetic(s.r_ecef_m).height_m;
     return s;
 }
 

@@ -48,6 +48,7 @@ struct SixDofSample {
     Eigen::Vector3d v_eci_m_s;
     double angle_of_attack_rad;  // body +x against the air-relative velocity
     double altitude_m;           // geodetic height above WGS-84
+    Eigen::Vector3d r_ecef_m;    // the Earth-fixed position altitude_m is the height of
 };
 
 class SixDofPropagator {

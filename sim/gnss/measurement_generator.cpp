@@ -227,7 +227,7 @@ void MeasurementGenerator::measure(const ReceiverInput& in, GnssEpoch& ep)
     have_last_ = true;
     last_t_ = in.t;
 
-    const double rx_height = ecef_to_geodetic(in.r_ecef_m).height_m;
+    const double rx_height = std::isnan(in.height_m) ? ecef_to_geodetic(in.r_ecef_m).height_m : in.height_m;
     const double iono_fraction =
         cfg_.ionosphere.enabled ? electron_content_fraction_above(cfg_.ionosphere, rx_height) : 0.0;
     ep.receiver_time = gps_add_s(in.t, in.clock_bias_s);

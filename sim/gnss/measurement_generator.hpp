@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -66,6 +67,9 @@ struct ReceiverInput {
     Eigen::Vector3d boresight_ecef;  // antenna boresight (body +x) in Earth-fixed axes; need not be unit length
     double clock_bias_s = 0.0;    // receiver time - GPS time
     double clock_drift = 0.0;     // s/s
+    // Geodetic height of r_ecef_m when the caller already has it (the SIL world: the 6-DOF sample's), else NaN and
+    // measure() computes it (ecef_to_geodetic: some 8 atan2 an epoch).
+    double height_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct GnssObservation {

@@ -1,6 +1,7 @@
 #include "sil/trial_world.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -180,6 +181,10 @@ const WorldEpoch& TrialWorld::epoch(int64_t k)
     in.boresight_ecef = eci_to_ecef(theta) * x_eci;
     in.clock_bias_s = clock_->bias_s();
     in.clock_drift = clock_->drift();
+    // The sample's altitude is the height of the same position when its ECEF conversion gave the same bits (the
+    // same rotation of the same vector; checked, not assumed).
+    if (std::memcmp(w.sample.r_ecef_m.data(), w.ecef.r_m.data(), 3 * sizeof(double)) == 0)
+        in.height_m = w.sample.altitude_m;
     gen_->measure(in, w.gnss);
     return w;
 }
