@@ -82,8 +82,8 @@ void AccuracyCoverage::merge(const AccuracyCoverage& o)
     limited_after_full.merge(o.limited_after_full);
 }
 
-AccuracyCoverage score_accuracy(const std::map<int64_t, nav_solution_t>& solutions,
-                                const std::map<int64_t, attitude_t>& truth, double window_s)
+AccuracyCoverage score_accuracy(const KeyedSeries<nav_solution_t>& solutions, const KeyedSeries<attitude_t>& truth,
+                                double window_s)
 {
     AccuracyCoverage a;
     bool had_full = false;

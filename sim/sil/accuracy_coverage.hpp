@@ -22,6 +22,7 @@
 #include "lcmtypes/sepnav/attitude_t.hpp"
 #include "lcmtypes/sepnav/nav_solution_t.hpp"
 #include "lcmtypes/sepnav/trial_result_t.hpp"
+#include "sil/keyed_series.hpp"
 
 namespace sepnav {
 
@@ -65,8 +66,8 @@ struct AccuracyCoverage {
 // Scores one trial: solutions by epoch (time order), truth attitude_t by utime; epochs later than window_s after
 // the scenario start are left out (the assessor's window). A fix is published when status is 0 and problem is
 // not NONE, with truth at its utime.
-AccuracyCoverage score_accuracy(const std::map<int64_t, nav_solution_t>& solutions,
-                                const std::map<int64_t, attitude_t>& truth, double window_s);
+AccuracyCoverage score_accuracy(const KeyedSeries<nav_solution_t>& solutions, const KeyedSeries<attitude_t>& truth,
+                                double window_s);
 
 // The trial_result_t fields accuracy_* / limited_* from a score, and back (a campaign adds the trials up).
 void store_accuracy(const AccuracyCoverage& a, trial_result_t& r);

@@ -15,7 +15,7 @@ struct EpochScore {
     double err = -1.0;     // 3-D error against truth, m (when has_fix)
 };
 
-EpochScore score_epoch(const nav_solution_t& s, const std::map<int64_t, attitude_t>& truth)
+EpochScore score_epoch(const nav_solution_t& s, const KeyedSeries<attitude_t>& truth)
 {
     EpochScore e;
     // Truth at the measurement epoch: the simulator publishes attitude_t with the same utime.
@@ -41,6 +41,12 @@ bool serves(const nav_solution_t& s, const EpochScore& e, int p)
 }
 }  // namespace
 
+void Assessor::reset(int32_t trial, const AssessorOptions& opt)
+{
+    opt_ = opt;
+    reset(trial);
+}
+
 void Assessor::reset(int32_t trial)
 {
     trial_ = trial;
@@ -62,7 +68,7 @@ void Assessor::on_truth(const attitude_t& a)
 void Assessor::on_solution(const nav_solution_t& s)
 {
     if (s.trial != trial_) return;
-    if (!solutions_.emplace(s.epoch, s).second) {
+    if (!solutions_.emplace(s.epoch, s)) {
         ++duplicates_;
         return;
     }

@@ -14,12 +14,14 @@
 
 #include <cstdint>
 #include <map>
+#include <utility>
 
 #include <Eigen/Dense>
 
 #include "lcmtypes/sepnav/attitude_t.hpp"
 #include "lcmtypes/sepnav/nav_solution_t.hpp"
 #include "lcmtypes/sepnav/trial_result_t.hpp"
+#include "sil/keyed_series.hpp"
 
 namespace sepnav {
 
@@ -35,6 +37,8 @@ public:
     explicit Assessor(const AssessorOptions& opt = {}) : opt_(opt) {}
 
     void reset(int32_t trial);
+    // A new trial with new options; the message buffers of earlier trials are kept (no allocation per trial).
+    void reset(int32_t trial, const AssessorOptions& opt);
     void on_truth(const attitude_t& a);
     void on_solution(const nav_solution_t& s);
     // An independent reference position for an epoch (Ceres, reference_fix.hpp).
@@ -52,8 +56,8 @@ public:
 private:
     AssessorOptions opt_;
     int32_t trial_ = -1;
-    std::map<int64_t, attitude_t> truth_;           // by utime
-    std::map<int64_t, nav_solution_t> solutions_;   // by epoch (a duplicate keeps the first)
+    KeyedSeries<attitude_t> truth_;           // by utime
+    KeyedSeries<nav_solution_t> solutions_;   // by epoch (a duplicate keeps the first)
     std::map<int64_t, std::pair<int64_t, Eigen::Vector3d>> references_;  // epoch -> (utime, position)
     int64_t duplicates_ = 0;
     double stopped_at_s_ = -1.0;

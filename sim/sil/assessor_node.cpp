@@ -60,8 +60,7 @@ void AssessorNode::on_trial(const lcm::ReceiveBuffer* rbuf, const std::string& c
         opt.limited_threshold_m = trial_param(t, "limited_threshold_m", opt.limited_threshold_m);
         // A trial_t without it (an older simulator): the full problem's threshold, the key's default meaning.
         opt.first_fix_threshold_m = trial_param(t, "first_fix_threshold_m", opt.full_threshold_m);
-        assessor_ = Assessor(opt);
-        assessor_.reset(t.trial);
+        assessor_.reset(t.trial, opt);
         trial_ = t.trial;
         eph_.clear();
         last_reference_.reset();
@@ -117,7 +116,7 @@ void AssessorNode::on_time_offset(const lcm::ReceiveBuffer* rbuf, const std::str
 
 void AssessorNode::on_measurements(const lcm::ReceiveBuffer* rbuf, const std::string& channel)
 {
-    gnss_measurements_t m;
+    gnss_measurements_t& m = measurements_buf_;
     if (!decode(rbuf, channel, m)) return;
     // Duplicated and late epochs are skipped here as in the fsw node.
     if (!active_ || m.trial != trial_ || reference_every_ <= 0 || m.epoch <= last_reference_epoch_ ||
@@ -133,7 +132,7 @@ void AssessorNode::on_measurements(const lcm::ReceiveBuffer* rbuf, const std::st
 
 void AssessorNode::on_solution(const lcm::ReceiveBuffer* rbuf, const std::string& channel)
 {
-    nav_solution_t s;
+    nav_solution_t& s = solution_buf_;
     if (!decode(rbuf, channel, s)) return;
     if (!active_ || s.trial != trial_) return;
     assessor_.on_solution(s);

@@ -10,6 +10,8 @@
 
 
 #include "lcmtypes/sepnav/epoch_ack_t.hpp"
+#include "lcmtypes/sepnav/gnss_measurements_t.hpp"
+#include "lcmtypes/sepnav/nav_solution_t.hpp"
 #include "lcmtypes/sepnav/trial_t.hpp"
 #include "sil/assessor.hpp"
 #include "sil/bus.hpp"
@@ -57,6 +59,9 @@ private:
     std::optional<Eigen::Vector3d> last_reference_;
     int64_t last_reference_epoch_ = -1;
     Bus::Subscription* subs_[9] = {};
+    // Decode buffers of the per-epoch messages: decoding into the same one keeps its vectors' capacity.
+    nav_solution_t solution_buf_;
+    gnss_measurements_t measurements_buf_;
 };
 
 // Parameter of a trial_t by name, or fallback.

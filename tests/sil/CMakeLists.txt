@@ -17,6 +17,9 @@ sepnav_cxx_warnings(test_sil_assessor)
 # The accuracy scoring alone (issue 18): chi-square(3) coverage, before/after-first-full-fix bins.
 sepnav_add_cmocka_test(NAME test_sil_accuracy_coverage SOURCES test_accuracy_coverage.cpp LIBS sepnav_sim_sil LABELS sil)
 sepnav_cxx_warnings(test_sil_accuracy_coverage)
+# The assessor's message store (issue 15.2: a sorted vector reused across trials) against std::map.
+sepnav_add_cmocka_test(NAME test_sil_keyed_series SOURCES test_keyed_series.cpp LIBS sepnav_sim_sil LABELS sil)
+sepnav_cxx_warnings(test_sil_keyed_series)
 # The time to first fix (issue 14): the rule on the hand-made sequences the Python rule is tested on too.
 sepnav_add_cmocka_test(NAME test_sil_first_fix SOURCES test_first_fix.cpp LIBS sepnav_sim_sil LABELS sil)
 target_compile_definitions(test_sil_first_fix PRIVATE SEPNAV_FIRST_FIX_CASES="${CMAKE_CURRENT_SOURCE_DIR}/first_fix_cases.json")

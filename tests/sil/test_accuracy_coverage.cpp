@@ -59,8 +59,8 @@ void test_mahalanobis(void**)
 }
 
 struct World {
-    std::map<int64_t, nav_solution_t> sols;
-    std::map<int64_t, attitude_t> truth;
+    KeyedSeries<nav_solution_t> sols;
+    KeyedSeries<attitude_t> truth;
 };
 
 // n fixes at 200 km with ENU errors drawn from cov_true; each fix states cov_stated.
