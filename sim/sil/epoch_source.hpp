@@ -21,11 +21,20 @@ struct BusMessage {
     std::vector<std::uint8_t> bytes;
 };
 
+// Encodes m into b, reusing b's buffers (a channel name and bytes of an earlier message keep their capacity).
+template <class MessageType>
+void encode_into(BusMessage& b, const std::string& channel, const MessageType& m)
+{
+    b.channel = channel;
+    b.bytes.resize(static_cast<std::size_t>(m.getEncodedSize()));
+    m.encode(b.bytes.data(), 0, static_cast<int>(b.bytes.size()));
+}
+
 template <class MessageType>
 BusMessage encode_message(const std::string& channel, const MessageType& m)
 {
-    BusMessage b{channel, std::vector<std::uint8_t>(static_cast<std::size_t>(m.getEncodedSize()))};
-    m.encode(b.bytes.data(), 0, static_cast<int>(b.bytes.size()));
+    BusMessage b;
+    encode_into(b, channel, m);
     return b;
 }
 
@@ -36,7 +45,29 @@ struct SourceEpoch {
     int64_t ephemerides = 0;     // how many of them are broadcast ephemerides
     void add(BusMessage m) { messages.push_back(std::move(m)); }
     template <class MessageType>
-    void add(const std::string& channel, const MessageType& m) { messages.push_back(encode_message(channel, m)); }
+    void add(const std::string& channel, const MessageType& m)
+    {
+        BusMessage b;
+        if (!spare_.empty()) {
+            b = std::move(spare_.back());
+            spare_.pop_back();
+        }
+        encode_into(b, channel, m);
+        messages.push_back(std::move(b));
+    }
+    // Empties the epoch for the next one; its messages' buffers are kept for the next add()s, so a source that
+    // clears one SourceEpoch every epoch allocates nothing once the epochs' messages have had their sizes.
+    void clear()
+    {
+        index = 0;
+        t_s = 0.0;
+        ephemerides = 0;
+        for (BusMessage& m : messages) spare_.push_back(std::move(m));
+        messages.clear();
+    }
+
+private:
+    std::vector<BusMessage> spare_;  // buffers of cleared messages
 };
 
 // The engine's account of one trial (see LockstepEngine for the meaning of each counter).

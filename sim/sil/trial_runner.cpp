@@ -84,7 +84,7 @@ bool TrialWorldSource::next(SourceEpoch& out)
         return sent;
     };
     const int64_t utime = static_cast<int64_t>(std::llround(ep.t_s * 1e6));
-    out = SourceEpoch{};
+    out.clear();
     out.index = k;
     out.t_s = ep.t_s;
     last_t_s_ = ep.t_s;
