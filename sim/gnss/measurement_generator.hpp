@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -66,6 +67,9 @@ struct ReceiverInput {
     Eigen::Vector3d boresight_ecef;  // antenna boresight (body +x) in Earth-fixed axes; need not be unit length
     double clock_bias_s = 0.0;    // receiver time - GPS time
     double clock_drift = 0.0;     // s/s
+    // Geodetic height of r_ecef_m when the caller already has it (the SIL world: the 6-DOF sample's), else NaN and
+    // measure() computes it (ecef_to_geodetic: some 8 atan2 an epoch).
+    double height_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct GnssObservation {
@@ -124,6 +128,9 @@ public:
     // Epochs must come in non-decreasing time (fading state advances with time). Throws GnssInputError for
     // non-finite receiver input or a zero boresight.
     GnssEpoch measure(const ReceiverInput& in);
+    // The same into `out`, whose vectors keep their capacity: a caller measuring every epoch allocates nothing
+    // after the first (its contents are replaced, not appended to).
+    void measure(const ReceiverInput& in, GnssEpoch& out);
 
 private:
     struct Sat {
@@ -134,6 +141,7 @@ private:
         bool high_orbit = false;    // BeiDou IGSO / GEO (link budget reference range)
         int signal = kSignalPrimary;  // the tracked signal (gnss/signal.hpp)
         bool has_signal = true;       // the satellite broadcasts it (B1C: not the GEO or BeiDou-2 satellites)
+        LinkReference link;           // its link budget's P_min and R_ref (fixed: computed once)
         double fading_db = 0.0;
         double last_tau_s = 0.075;  // light time of the previous epoch: starts the next iteration near its root
         double last_tau_rate = 0.0; // its rate (range rate / c): extrapolated to the new epoch's first guess
@@ -142,8 +150,9 @@ private:
         GpsTime last_pos_t;
         bool have_pos = false;
     };
-    SatelliteTruth truth_for(Sat& s, SatStateInterpolator* interp, const ReceiverInput& in, double dt_s,
-                             double rx_height_m, double iono_fraction) const;
+    // Fills t, a default SatelliteTruth (in place in the epoch's list: it is some 30 doubles).
+    void truth_for(SatelliteTruth& t, Sat& s, SatStateInterpolator* interp, const ReceiverInput& in, double dt_s,
+                   double rx_height_m, double iono_fraction) const;
 
     const EphemerisStore& eph_;
     MeasurementConfig cfg_;

@@ -1,6 +1,7 @@
 #include "sil/trial_world.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -157,9 +158,9 @@ TrialWorld::TrialWorld(const TrialConfig& physics, const SilConfig& sil, std::ui
     clock_ = std::make_unique<ReceiverClock>(sil.clock, TrialRng(seed ^ kStreamClock, trial_index).next_u64());
 }
 
-WorldEpoch TrialWorld::epoch(int64_t k)
+const WorldEpoch& TrialWorld::epoch(int64_t k)
 {
-    WorldEpoch w;
+    WorldEpoch& w = epoch_;  // every field is set below
     w.index = k;
     w.t_s = static_cast<double>(k) / sil_.rate_hz;
     if (w.t_s < last_t_s_) throw std::logic_error("TrialWorld::epoch: epochs must come in increasing order");
@@ -180,7 +181,11 @@ WorldEpoch TrialWorld::epoch(int64_t k)
     in.boresight_ecef = eci_to_ecef(theta) * x_eci;
     in.clock_bias_s = clock_->bias_s();
     in.clock_drift = clock_->drift();
-    w.gnss = gen_->measure(in);
+    // The sample's altitude is the height of the same position when its ECEF conversion gave the same bits (the
+    // same rotation of the same vector; checked, not assumed).
+    if (std::memcmp(w.sample.r_ecef_m.data(), w.ecef.r_m.data(), 3 * sizeof(double)) == 0)
+        in.height_m = w.sample.altitude_m;
+    gen_->measure(in, w.gnss);
     return w;
 }
 
