@@ -57,19 +57,23 @@ std::array<double, kOutcomes> critical_half_angles(const std::vector<float>& ang
     return out;
 }
 
-std::array<float, kOutcomes> critical_cosines(const std::vector<float>& cosines, int satellites, int epochs,
-                                              const std::array<int, kModes>& window_epochs)
+namespace {
+
+// critical_cosines on values[s * epochs + e]; span (nullable): per satellite the epochs [first, second) outside
+// which every value is kConeBlockedCos.
+std::array<float, kOutcomes> critical_search(const float* values, int satellites, int epochs,
+                                             const std::array<int, kModes>& window_epochs,
+                                             const std::pair<int, int>* span)
 {
     std::array<float, kOutcomes> out;
     out.fill(kBlockedCos);
-    if (satellites <= 0 || epochs <= 0) return out;
-    if (cosines.size() != static_cast<std::size_t>(satellites) * static_cast<std::size_t>(epochs))
-        throw std::invalid_argument("critical_half_angles: angles must hold satellites x epochs values");
+    auto first = [&](int s) { return span ? std::max(0, span[s].first) : 0; };
+    auto last = [&](int s) { return span ? std::min(epochs, span[s].second) : epochs; };
     // Only satellites inside the antenna limit at some epoch can be members of a group.
     int active = 0;
     for (int s = 0; s < satellites && active < 3; ++s) {
-        const float* a = cosines.data() + static_cast<std::size_t>(s) * epochs;
-        active += std::any_of(a, a + epochs, [](float v) { return v > kBlockedCos; });
+        const float* a = values + static_cast<std::size_t>(s) * epochs;
+        active += first(s) < last(s) && std::any_of(a + first(s), a + last(s), [](float v) { return v > kBlockedCos; });
     }
     if (active < 3) return out;
     for (int m = 0; m < kModes; ++m)
@@ -90,12 +94,13 @@ std::array<float, kOutcomes> critical_cosines(const std::vector<float>& cosines,
         if (window_epochs[m] <= epochs)
             top[m].assign(static_cast<std::size_t>(epochs - window_epochs[m] + 1), FourLargest(kBlockedCos));
     for (int s = 0; s < satellites; ++s) {
-        const float* a = cosines.data() + static_cast<std::size_t>(s) * epochs;
-        for (int r0 = 0; r0 < epochs;) {
+        const float* a = values + static_cast<std::size_t>(s) * epochs;
+        const int end = last(s);
+        for (int r0 = first(s); r0 < end;) {
             if (!(a[r0] > kBlockedCos)) {
                 // Mostly blocked: skip eight at a time (a fixed-length test the compiler turns into vector code).
                 ++r0;
-                while (r0 + 8 <= epochs) {
+                while (r0 + 8 <= end) {
                     bool any = false;
                     for (int k = 0; k < 8; ++k) any |= a[r0 + k] > kBlockedCos;
                     if (any) break;
@@ -104,7 +109,7 @@ std::array<float, kOutcomes> critical_cosines(const std::vector<float>& cosines,
                 continue;
             }
             int r1 = r0 + 1;
-            while (r1 < epochs && a[r1] > kBlockedCos) ++r1;
+            while (r1 < end && a[r1] > kBlockedCos) ++r1;
             for (int m = 0; m < kModes; ++m) {
                 const int L = window_epochs[m];
                 if (L > r1 - r0) continue;  // no window of this mode fits the run (nor the trial)
@@ -132,6 +137,31 @@ std::array<float, kOutcomes> critical_cosines(const std::vector<float>& cosines,
         out[1 * kModes + m] = best4;
     }
     return out;
+}
+
+}  // namespace
+
+std::array<float, kOutcomes> critical_cosines(const std::vector<float>& cosines, int satellites, int epochs,
+                                              const std::array<int, kModes>& window_epochs)
+{
+    if (satellites <= 0 || epochs <= 0) {
+        std::array<float, kOutcomes> out;
+        out.fill(kBlockedCos);
+        return out;
+    }
+    if (cosines.size() != static_cast<std::size_t>(satellites) * static_cast<std::size_t>(epochs))
+        throw std::invalid_argument("critical_half_angles: angles must hold satellites x epochs values");
+    return critical_search(cosines.data(), satellites, epochs, window_epochs, nullptr);
+}
+
+std::array<float, kOutcomes> critical_cosines(const ConeNeededValues& nv, const std::array<int, kModes>& window_epochs)
+{
+    if (nv.satellites <= 0 || nv.epochs <= 0) {
+        std::array<float, kOutcomes> out;
+        out.fill(kBlockedCos);
+        return out;
+    }
+    return critical_search(nv.values.data(), nv.satellites, nv.epochs, window_epochs, nv.span.data());
 }
 
 double conditional_probability(const std::vector<std::array<double, kOutcomes>>& critical, int outcome,
@@ -184,11 +214,11 @@ std::array<double, kOutcomes> ConeEstimator::critical_for(const TrialDraw& draw,
 {
     // Per-thread scratch: the half-megabyte buffers are reused from trial to trial instead of mapped anew.
     thread_local ConeGeometry geo;
-    thread_local std::vector<float> cosines;
+    thread_local ConeNeededValues needed;
     geo.build(draw, axis, sats_, physics_, sil_, campaign_, antenna_limit_rad_);
     // Only the values the search needs (cone_geometry.hpp): the same results as on cone_cosines' full array.
-    fill_needed_cone_values(geo, window_epochs_, cosines);
-    const auto cc = critical_cosines(cosines, satellites(), geo.epochs(), window_epochs_);
+    fill_needed_cone_values(geo, window_epochs_, needed);
+    const auto cc = critical_cosines(needed, window_epochs_);
     std::array<double, kOutcomes> crit;
     for (int k = 0; k < kOutcomes; ++k) crit[k] = cc[k] < -1.0f ? kInf : std::acos(static_cast<double>(cc[k]));
     return crit;

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -93,7 +94,18 @@ struct ConePruneStats {
     std::uint64_t values = 0;    // satellites x epochs of the trial
     std::uint64_t computed = 0;  // of them evaluated
 };
+// One trial's needed values, kept from trial to trial so that only what the last trial wrote is cleared (not the
+// whole satellites x epochs array): values[s * epochs + e], kConeBlockedCos outside each satellite's span
+// [span[s].first, span[s].second) (empty when first >= second).
+struct ConeNeededValues {
+    int satellites = 0, epochs = 0;
+    std::vector<float> values;
+    std::vector<std::pair<int, int>> span;
+    bool clean = true;  // the spans hold every value above kConeBlockedCos (false while filling)
+};
 void fill_needed_cone_values(const ConeGeometry& geo, const std::array<int, kModes>& window_epochs,
-                             std::vector<float>& out, ConePruneStats* stats = nullptr);
+                             ConeNeededValues& out, ConePruneStats* stats = nullptr);
+// critical_cosines over them (the spans bound what it reads).
+std::array<float, kOutcomes> critical_cosines(const ConeNeededValues& needed, const std::array<int, kModes>& window_epochs);
 
 }  // namespace sepnav

@@ -8,23 +8,58 @@
 namespace sepnav {
 
 void fill_needed_cone_values(const ConeGeometry& geo, const std::array<int, kModes>& window_epochs,
-                             std::vector<float>& out, ConePruneStats* stats)
+                             ConeNeededValues& nv, ConePruneStats* stats)
 {
     const int E = geo.epochs(), S = geo.satellites();
-    out.assign(static_cast<std::size_t>(S) * E, kConeBlockedCos);
+    // Clear what the last trial wrote; then every value is kConeBlockedCos, whatever the new layout. A trial that
+    // ended in an exception left its spans unfinished (clean false): everything is cleared.
+    if (!nv.clean) {
+        std::fill(nv.values.begin(), nv.values.end(), kConeBlockedCos);
+    } else {
+        for (int s = 0; s < nv.satellites; ++s) {
+            const auto [first, last] = nv.span[static_cast<std::size_t>(s)];
+            if (first < last)
+                std::fill(nv.values.begin() + static_cast<std::ptrdiff_t>(s) * nv.epochs + first,
+                          nv.values.begin() + static_cast<std::ptrdiff_t>(s) * nv.epochs + last, kConeBlockedCos);
+        }
+    }
+    nv.values.resize(static_cast<std::size_t>(S) * E, kConeBlockedCos);
+    nv.satellites = S;
+    nv.epochs = E;
+    nv.span.assign(static_cast<std::size_t>(S), {E, 0});
+    nv.clean = false;
+    std::vector<float>& out = nv.values;
+    // The pass's writes go through keep(), which widens the satellite's span for a value above kConeBlockedCos;
+    // the samples' and the tau window's are widened for at the end, once lowered.
+    auto widen = [&](int s, int e) {
+        auto& sp = nv.span[static_cast<std::size_t>(s)];
+        sp.first = std::min(sp.first, e);
+        sp.second = std::max(sp.second, e + 1);
+    };
+    auto keep = [&](int s, int e, float v) {
+        out[static_cast<std::size_t>(s) * E + e] = v;
+        if (v > kConeBlockedCos) widen(s, e);
+    };
     if (stats) *stats = ConePruneStats{static_cast<std::uint64_t>(S) * E, 0};
-    if (E == 0 || S == 0) return;
+    if (E == 0 || S == 0) {
+        nv.clean = true;
+        return;
+    }
     // The longest window that fits the trial; none: no problem can be solved, every result stays blocked.
     int window = 0;
     for (int L : window_epochs)
         if (L >= 1 && L <= E) window = std::max(window, L);
-    if (window == 0) return;
+    if (window == 0) {
+        nv.clean = true;
+        return;
+    }
     std::uint64_t computed = 0;
     const double rate = geo.cosine_rate_bound() * geo.step_s();  // per epoch
     if (!std::isfinite(rate)) {  // no bound: every value
         for (int s = 0; s < S; ++s)
-            for (int e = 0; e < E; ++e) out[static_cast<std::size_t>(s) * E + e] = geo.value(s, e);
+            for (int e = 0; e < E; ++e) keep(s, e, geo.value(s, e));
         if (stats) stats->computed = static_cast<std::uint64_t>(S) * E;
+        nv.clean = true;
         return;
     }
 
@@ -36,7 +71,8 @@ void fill_needed_cone_values(const ConeGeometry& geo, const std::array<int, kMod
     gc.resize(static_cast<std::size_t>(S) * nc);
     for (int s = 0; s < S; ++s)
         for (int i = 0; i < nc; ++i)
-            out[static_cast<std::size_t>(s) * E + coarse_epoch(i)] = geo.value(s, coarse_epoch(i), gc[static_cast<std::size_t>(s) * nc + i]);
+            out[static_cast<std::size_t>(s) * E + coarse_epoch(i)] =
+                geo.value(s, coarse_epoch(i), gc[static_cast<std::size_t>(s) * nc + i]);
     computed += static_cast<std::uint64_t>(S) * nc;
 
     // A start for tau: the coarse start whose samples inside the window give the largest 4th satellite minimum
@@ -57,9 +93,24 @@ void fill_needed_cone_values(const ConeGeometry& geo, const std::array<int, kMod
             t_best = i * K;
         }
     }
-    // tau exactly, over the window at that start (its values are kept: they are the true ones).
-    FourLargest f(kConeBlockedCos);
+    // tau exactly, over the window at that start (its values are kept: they are the true ones). A satellite's
+    // window minimum is at most its samples' minimum there, so, visited from the largest samples' minimum down,
+    // one whose samples' minimum is not above the 4th largest found so far cannot change it: its window is left
+    // to the pass below (window_done false).
+    thread_local std::vector<std::pair<float, int>> order;
+    thread_local std::vector<char> window_done;
+    order.clear();
+    window_done.assign(static_cast<std::size_t>(S), 0);
     for (int s = 0; s < S; ++s) {
+        const float* a = out.data() + static_cast<std::size_t>(s) * E;
+        float mn = 1.0f;
+        for (int e = (t_best + K - 1) / K * K; e < t_best + window; e += K) mn = std::min(mn, a[e]);
+        order.emplace_back(mn, s);
+    }
+    std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first || (x.first == y.first && x.second < y.second); });
+    FourLargest f(kConeBlockedCos);
+    for (const auto& [sample_min, s] : order) {
+        if (!(sample_min > f.v[3])) break;  // nor can any after it
         float* a = out.data() + static_cast<std::size_t>(s) * E;
         float mn = 1.0f;
         for (int e = t_best; e < t_best + window; ++e) {
@@ -67,6 +118,7 @@ void fill_needed_cone_values(const ConeGeometry& geo, const std::array<int, kMod
             mn = std::min(mn, a[e]);
         }
         f.push(mn);
+        window_done[static_cast<std::size_t>(s)] = 1;
     }
     const double tau = f.v[3];
     // Below this a value is not needed: surely under tau (by more than a float's rounding near 1) or surely at or
@@ -77,7 +129,6 @@ void fill_needed_cone_values(const ConeGeometry& geo, const std::array<int, kMod
     const float tau_keep = static_cast<float>(tau);
     constexpr double kRound = 1e-9;  // the cosines' own rounding, far above double precision
     for (int s = 0; s < S; ++s) {
-        float* a = out.data() + static_cast<std::size_t>(s) * E;
         const double* g = gc.data() + static_cast<std::size_t>(s) * nc;
         for (int i = 0; i + 1 < nc; ++i) {
             const int e0 = coarse_epoch(i), e1 = coarse_epoch(i + 1);
@@ -87,10 +138,11 @@ void fill_needed_cone_values(const ConeGeometry& geo, const std::array<int, kMod
             // by one epoch each side against the division's rounding (a wider range only computes more).
             const int lo = std::max(e0 + 1, static_cast<int>(std::floor(e0 + (needed - kRound - g[i]) / rate)) - 1);
             const int hi = std::min(e1 - 1, static_cast<int>(std::ceil(e1 - (needed - kRound - g[i + 1]) / rate)) + 1);
+            const bool done = window_done[static_cast<std::size_t>(s)] != 0;
             for (int e = lo; e <= hi; ++e) {
-                if (e >= t_best && e < t_best + window) continue;  // computed above
+                if (done && e >= t_best && e < t_best + window) continue;  // computed above
                 const float v = geo.value(s, e);
-                a[e] = v < tau_keep ? kConeBlockedCos : v;
+                keep(s, e, v < tau_keep ? kConeBlockedCos : v);
                 ++computed;
             }
         }
@@ -99,11 +151,14 @@ void fill_needed_cone_values(const ConeGeometry& geo, const std::array<int, kMod
         float* a = out.data() + static_cast<std::size_t>(s) * E;
         auto lower = [&](int e) {
             if (a[e] < tau_keep) a[e] = kConeBlockedCos;
+            if (a[e] > kConeBlockedCos) widen(s, e);
         };
         for (int i = 0; i < nc; ++i) lower(coarse_epoch(i));
-        for (int e = t_best; e < t_best + window; ++e) lower(e);
+        if (window_done[static_cast<std::size_t>(s)])
+            for (int e = t_best; e < t_best + window; ++e) lower(e);
     }
     if (stats) stats->computed = computed;
+    nv.clean = true;
 }
 
 }  // namespace sepnav

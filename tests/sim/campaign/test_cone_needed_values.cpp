@@ -81,6 +81,7 @@ std::uint64_t compare_pruned_with_full(const std::string& scenario, const std::s
     const ConeEstimator cone(s.physics, s.sil, s.campaign);
     const auto atm = make_atmosphere(s.physics.atmosphere);
     std::uint64_t values = 0, computed = 0;
+    ConeNeededValues reused;  // across the trials, as the estimator's own
     for (int trial = 0; trial < n; ++trial) {
         const TrialDraw d = draw_trial_context(s.physics, s.sil, *atm, 7, static_cast<std::uint64_t>(trial));
         const auto pruned = cone.critical_for(d, cone.axis());
@@ -96,9 +97,19 @@ std::uint64_t compare_pruned_with_full(const std::string& scenario, const std::s
         std::vector<const SatelliteRecord*> sats;
         for (int j = 0; j < cone.satellites(); ++j) sats.push_back(&cone.satellite(j));
         geo.build(d, cone.axis(), sats, s.physics, s.sil, s.campaign, cone.antenna_limit_rad());
-        std::vector<float> needed;
+        ConeNeededValues& needed = reused;
         ConePruneStats st;
         fill_needed_cone_values(geo, cone.window_epochs(), needed, &st);
+        // The reused buffer gives the estimator's results too (what the last trial wrote is cleared), and every
+        // value above kConeBlockedCos lies inside its satellite's span.
+        const auto r = critical_cosines(needed, cone.window_epochs());
+        for (int k = 0; k < kOutcomes; ++k)
+            if (r[k] != c[k]) fail_msg("%s trial %d outcome %d: reused buffer %.9g, whole array %.9g", scenario.c_str(), trial, k, r[k], c[k]);
+        for (int sv = 0; sv < needed.satellites; ++sv)
+            for (int e = 0; e < needed.epochs; ++e)
+                if (needed.values[static_cast<std::size_t>(sv) * needed.epochs + e] > kConeBlockedCos &&
+                    !(e >= needed.span[sv].first && e < needed.span[sv].second))
+                    fail_msg("%s trial %d: satellite %d epoch %d outside its span", scenario.c_str(), trial, sv, e);
         values += st.values;
         computed += st.computed;
     }
