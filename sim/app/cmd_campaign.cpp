@@ -64,6 +64,9 @@ void setup(CLI::App& parent)
     sub->add_flag("--full-window", o->full_window,
                   "SIL estimator: run every trial's whole window instead of stopping once its outcomes are decided "
                   "(the feasible fractions, error statistics, longest outage and accuracy counts then cover the whole window)");
+    sub->add_option("--cone-memo", o->cone_memo_dir,
+                    "folder of the cone memo: trials' critical cone angles kept under a key of exactly what their "
+                    "geometry depends on, so campaigns sharing trials' geometry compute it once (docs/campaign.md)");
     sub->add_flag("--allow-code-change", o->allow_code_change,
                   "resume a folder started by another code version (its rows are kept as they are)");
     sub->add_option("--progress-interval", o->progress_interval_s, "seconds between plain progress lines")

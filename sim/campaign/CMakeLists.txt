@@ -8,6 +8,7 @@ add_library(sepnav_sim_campaign STATIC
   campaign_store.cpp
   cone_estimator.cpp
   cone_geometry.cpp
+  cone_memo.cpp
   cone_needed_values.cpp
   cone_total_probability.cpp
   estimator_summary.cpp

@@ -12,6 +12,7 @@
 #include "campaign/campaign_config.hpp"
 #include "campaign/campaign_store.hpp"
 #include "campaign/cone_estimator.hpp"
+#include "campaign/cone_memo.hpp"
 #include "campaign/estimator_summary.hpp"
 #include "campaign/first_fix_summary.hpp"
 #include "campaign/sil_estimator.hpp"
@@ -152,9 +153,9 @@ private:
 // One worker thread's estimators: its own atmosphere model and, for the SIL, its own loop.
 class CampaignWorker : public TrialWorker {
 public:
-    CampaignWorker(const TrialConfig& physics, const SilConfig& sil, const ConeEstimator* cone,
+    CampaignWorker(const TrialConfig& physics, const SilConfig& sil, const ConeEstimator* cone, ConeMemo* memo,
                    const SilEstimatorSettings* sil_settings, std::uint64_t seed, const std::string& fingerprint)
-        : physics_(physics), sil_(sil), cone_(cone), seed_(seed), fingerprint_(fingerprint),
+        : physics_(physics), sil_(sil), cone_(cone), memo_(memo), seed_(seed), fingerprint_(fingerprint),
           atmosphere_(make_atmosphere(physics.atmosphere))
     {
         if (sil_settings) sil_est_ = std::make_unique<SilEstimator>(physics, sil, *sil_settings);
@@ -163,7 +164,7 @@ public:
     {
         const TrialDraw d = draw_trial_context(physics_, sil_, *atmosphere_, seed_, trial);
         fill_draw(row, seed_, fingerprint_, d);
-        if (cone_ && !row.cone) fill_cone(row, cone_->evaluate(d));
+        if (cone_ && !row.cone) fill_cone(row, cone_->evaluate(d, memo_));
         if (sil_est_ && !row.sil) sil_est_->evaluate(trial, row);
     }
 
@@ -171,6 +172,7 @@ private:
     const TrialConfig& physics_;
     const SilConfig& sil_;
     const ConeEstimator* cone_;
+    ConeMemo* memo_;
     std::uint64_t seed_;
     const std::string& fingerprint_;
     std::shared_ptr<const AtmosphereModel> atmosphere_;
@@ -201,6 +203,8 @@ CampaignResult run_campaign(const CampaignOptions& opt)
     // Configuration errors before the output folder is touched.
     std::unique_ptr<ConeEstimator> cone;
     if (want_cone) cone = std::make_unique<ConeEstimator>(physics, sil, cc);
+    std::unique_ptr<ConeMemo> memo;
+    if (cone && !opt.cone_memo_dir.empty()) memo = std::make_unique<ConeMemo>(opt.cone_memo_dir, cone->memo_fingerprint());
     SilEstimatorSettings sil_settings;
     fsw_nav_config_default(&sil_settings.fsw);
     if (!opt.fsw_config.empty()) sil_settings.fsw = load_fsw_config_file(opt.fsw_config);
@@ -286,8 +290,8 @@ CampaignResult run_campaign(const CampaignOptions& opt)
     scheduler.run(
         mine, rows,
         [&] {
-            return std::make_unique<CampaignWorker>(physics, sil, cone.get(), want_sil ? &sil_settings : nullptr, opt.seed,
-                                                    fp.scenario_fnv1a64);
+            return std::make_unique<CampaignWorker>(physics, sil, cone.get(), memo.get(),
+                                                    want_sil ? &sil_settings : nullptr, opt.seed, fp.scenario_fnv1a64);
         },
         [&](const TrialRow* r) {
             if (r) {
@@ -299,9 +303,27 @@ CampaignResult run_campaign(const CampaignOptions& opt)
         },
         computed, failure);
     if (root) store.end_append();
+    // What this rank computed goes into the memo even when a trial failed: every value in it is a finished one.
+    std::uint64_t memo_hits = 0, memo_added = 0;
+    if (memo) {
+        memo_hits = memo->hits();
+        try {
+            memo_added = memo->flush(scheduler.rank());
+        } catch (const std::exception& e) {
+            // A cache that cannot be written costs only time: the rows are in trials.csv already.
+            std::fprintf(stderr, "campaign: warning: %s (the rows are not affected)\n", e.what());
+        }
+        if (!popt.quiet && opt.progress_stream)
+            std::fprintf(opt.progress_stream, "cone memo %s: %llu trials' critical cosines taken from it (%zu kept "
+                         "there), %llu computed and added\n", memo->folder().string().c_str(),
+                         static_cast<unsigned long long>(memo_hits), memo->loaded(),
+                         static_cast<unsigned long long>(memo_added));
+    }
     scheduler.gather(rows, computed, failure);
     if (!root) {
         CampaignResult res;
+        res.cone_memo_hits = memo_hits;
+        res.cone_memo_added = memo_added;
         res.trials_run = computed.size();
         res.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
         return res;
@@ -349,6 +371,8 @@ CampaignResult run_campaign(const CampaignOptions& opt)
     res.trials_invalid = want_sil ? estimators["sil"]["trials_invalid"].get<std::uint64_t>() : 0;
     res.trials_run = pending.size();
     res.trials_resumed = resumed;
+    res.cone_memo_hits = memo_hits;
+    res.cone_memo_added = memo_added;
     res.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
     return res;
 }

@@ -29,6 +29,7 @@ struct CampaignOptions {
     std::string inject;         // fault injection of the SIL estimator's loop (sil/fault_injection.hpp spec)
     bool allow_code_change = false;  // resume a folder started by another code version
     bool full_window = false;   // the SIL estimator runs every trial's whole window (overrides sil_early_stop)
+    std::string cone_memo_dir;  // cone memo folder (campaign/cone_memo.hpp); empty: none
     double progress_interval_s = 10.0;  // plain progress lines (not a terminal)
     int progress = -1;          // -1 auto (isatty(stderr)), 0 plain lines, 1 bar
     bool quiet = false;         // no progress at all
@@ -40,6 +41,8 @@ struct CampaignResult {
     std::uint64_t trials_invalid = 0;  // SIL trials whose loop lost data (never scored into P)
     std::uint64_t trials_run = 0;      // computed in this invocation (the others were resumed)
     std::uint64_t trials_resumed = 0;
+    std::uint64_t cone_memo_hits = 0;   // trials whose critical cosines came from the cone memo (this rank)
+    std::uint64_t cone_memo_added = 0;  // computed and written to it (this rank)
     double wall_s = 0.0;
 };
 

@@ -6,7 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "campaign/campaign_runner.hpp"
 #include "campaign/cone_geometry.hpp"
+#include "campaign/cone_memo.hpp"
 #include "campaign/four_largest.hpp"
 #include "environment/constants.hpp"
 #include "gnss/signal.hpp"
@@ -210,7 +212,7 @@ int ConeEstimator::epochs(const TrialDraw& draw) const
     return static_cast<int>(std::floor(draw.window_s / campaign_.cone_step_s + 1e-9)) + 1;
 }
 
-std::array<double, kOutcomes> ConeEstimator::critical_for(const TrialDraw& draw, ConeAxis axis) const
+std::array<float, kOutcomes> ConeEstimator::critical_cosines_of(const TrialDraw& draw, ConeAxis axis) const
 {
     // Per-thread scratch: the half-megabyte buffers are reused from trial to trial instead of mapped anew.
     thread_local ConeGeometry geo;
@@ -218,7 +220,12 @@ std::array<double, kOutcomes> ConeEstimator::critical_for(const TrialDraw& draw,
     geo.build(draw, axis, sats_, physics_, sil_, campaign_, antenna_limit_rad_);
     // Only the values the search needs (cone_geometry.hpp): the same results as on cone_cosines' full array.
     fill_needed_cone_values(geo, window_epochs_, needed);
-    const auto cc = critical_cosines(needed, window_epochs_);
+    return critical_cosines(needed, window_epochs_);
+}
+
+std::array<double, kOutcomes> ConeEstimator::critical_for(const TrialDraw& draw, ConeAxis axis) const
+{
+    const auto cc = critical_cosines_of(draw, axis);
     std::array<double, kOutcomes> crit;
     for (int k = 0; k < kOutcomes; ++k) crit[k] = cc[k] < -1.0f ? kInf : std::acos(static_cast<double>(cc[k]));
     return crit;
@@ -235,7 +242,30 @@ std::vector<float> ConeEstimator::cone_cosines(const TrialDraw& draw, ConeAxis a
     return out;
 }
 
-ConeOutcome ConeEstimator::evaluate(const TrialDraw& draw) const
+ConeMemoKey ConeEstimator::memo_fingerprint() const
+{
+    // What ConeGeometry::build, fill_needed_cone_values and the search read besides the draw (cone_memo.hpp).
+    MemoHasher h;
+    h.text("sepnav cone memo").text(code_version());
+    h.word(static_cast<std::uint64_t>(axis_)).number(antenna_limit_rad_);
+    for (int m = 0; m < kModes; ++m) h.word(static_cast<std::uint64_t>(window_epochs_[m]));
+    h.number(campaign_.cone_step_s).number(campaign_.cone_sat_node_step_s).number(campaign_.cone_node_step_s);
+    h.word(sil_.meas.earth_blockage ? 1 : 0).number(sil_.meas.grazing_margin_m);
+    h.word(axis_ == ConeAxis::Velocity && physics_.dynamics.corotating_atmosphere ? 1 : 0);
+    h.word(sats_.size());
+    for (const SatelliteRecord* s : sats_) {
+        const KeplerOrbit& o = s->orbit;
+        h.word(static_cast<std::uint64_t>(s->system)).word(static_cast<std::uint64_t>(s->id));
+        h.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(o.t_ref.week))).number(o.t_ref.tow_s);
+        for (double x : {o.sqrt_a, o.e, o.i_ref, o.idot, o.node_lon_ref, o.node_dot, o.argp, o.m_ref, o.delta_n, o.gm,
+                         o.earth_rate})
+            h.number(x);
+    }
+    const auto g = h.digest();
+    return {g[0], g[1]};
+}
+
+ConeOutcome ConeEstimator::evaluate(const TrialDraw& draw, ConeMemo* memo) const
 {
     ConeOutcome o;
     o.axis = axis_;
@@ -250,7 +280,14 @@ ConeOutcome ConeEstimator::evaluate(const TrialDraw& draw) const
         o.alpha_rad = draw.init.aero.alpha_max();  // root of eq. 10
     }
     o.delta_c_rad = 2.0 * (antenna_limit_rad_ - o.alpha_rad);
-    o.critical_half_angle_rad = critical_for(draw, axis_);
+    std::array<float, kOutcomes> cc;
+    const ConeMemoKey key = memo ? cone_memo_key(draw, axis_) : ConeMemoKey{};
+    if (!memo || !memo->find(key, cc)) {
+        cc = critical_cosines_of(draw, axis_);
+        if (memo) memo->add(key, cc);
+    }
+    for (int k = 0; k < kOutcomes; ++k)
+        o.critical_half_angle_rad[k] = cc[k] < -1.0f ? kInf : std::acos(static_cast<double>(cc[k]));
     for (int i = 0; i < kOutcomes; ++i) o.success[i] = o.critical_half_angle_rad[i] < 0.5 * o.delta_c_rad;
     return o;
 }

@@ -34,6 +34,9 @@
 
 namespace sepnav {
 
+class ConeMemo;
+struct ConeMemoKey;
+
 constexpr int kProblems = 2;  // 0 limited (3 satellites), 1 full (4)
 constexpr int kModes = 3;     // 0 hot, 1 warm, 2 cold
 constexpr int kOutcomes = kProblems * kModes;  // index problem * 3 + mode, as trial_result_t
@@ -76,8 +79,12 @@ class ConeEstimator {
 public:
     ConeEstimator(const TrialConfig& physics, const SilConfig& sil, const CampaignConfig& campaign);
 
-    // Thread-safe (const, no shared scratch).
-    ConeOutcome evaluate(const TrialDraw& draw) const;
+    // Thread-safe (const, no shared scratch). memo (nullable, cone_memo.hpp): the critical cosines are taken from
+    // it when it holds this trial's geometry, and added to it when computed.
+    ConeOutcome evaluate(const TrialDraw& draw, ConeMemo* memo = nullptr) const;
+    // The per-campaign part of the memo's key: everything the critical cosines depend on besides the trial's draw
+    // (cone_memo.hpp), the code version among them.
+    ConeMemoKey memo_fingerprint() const;
     // Same geometry with the cone axis given (unit vector in ECI; ignored for the velocity axis) and a cone
     // alpha; used by tests and the P(A | delta_c) tables.
     std::array<double, kOutcomes> critical_for(const TrialDraw& draw, ConeAxis axis) const;
@@ -108,6 +115,8 @@ public:
     int satellites() const { return static_cast<int>(sats_.size()); }
 
 private:
+    std::array<float, kOutcomes> critical_cosines_of(const TrialDraw& draw, ConeAxis axis) const;
+
     TrialConfig physics_;
     SilConfig sil_;
     CampaignConfig campaign_;

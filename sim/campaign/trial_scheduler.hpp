@@ -31,6 +31,7 @@ public:
 
     bool root() const { return world_.rank == 0; }
     int ranks() const { return world_.size; }
+    int rank() const { return world_.rank; }
 
     // Rank 0's setup error (empty: none) on every rank; throws it everywhere, so no rank waits forever.
     void share_setup(const std::string& error) const;

@@ -192,7 +192,7 @@ def test_the_cache_is_keyed_by_the_sepnav_binary(tmp_path, monkeypatch):
         b = tmp_path / f"build{k}"
         (b / "bin").mkdir(parents=True)
         exe = b / "bin" / "sepnav"
-        exe.write_bytes(b"#!/bin/sh\n" + tail)
+        exe.write_bytes(b"#!/bin/sh\necho '  --cone-memo TEXT'\n" + tail)  # its help lists the memo option
         exe.chmod(0o755)
         builds.append(b)
     cache = tmp_path / "cache"
@@ -201,6 +201,10 @@ def test_the_cache_is_keyed_by_the_sepnav_binary(tmp_path, monkeypatch):
     out0 = r0.campaign("c", "[sil]\n", 3)
     out1 = r1.campaign("c", "[sil]\n", 3)
     assert out0 != out1 and len(calls) == 2
+    # the cone memo too: one folder per binary, inside the cache
+    memos = [pathlib.Path(c[c.index("--cone-memo") + 1]) for c in calls]
+    assert memos[0] != memos[1] and all(m.parent == cache / "cone-memo" for m in memos)
+    assert [m.name for m in memos] == [r0.binary, r1.binary]
     (out0 / "summary.json").write_text("{}")
     again = runner.Runner(builds[0], cache)
     assert again.campaign("c", "[sil]\n", 3) == out0
@@ -260,6 +264,18 @@ def test_rerun_is_served_from_the_cache(tiny_run, build_dir):
     assert rc == 0
     text = (tiny_run / "report2" / "reproduction.md").read_text()
     assert " 0 computed by this invocation" in text and "From an empty cache" in text
+
+
+def test_the_cone_memo_serves_the_aero_grid_points(tiny_run):
+    # The velocity axis follows the orbit alone: every separation error of an aero case (and the other aero case)
+    # has the same critical angles trial by trial, computed once into the memo (sim/campaign/cone_memo.hpp).
+    memo = tiny_run / "cache" / "cone-memo"
+    assert len(list(memo.glob("*/*/*.conememo"))) >= 2
+    crit = [f"cone_critical_{p}_{m}_deg" for p in ("limited", "full") for m in ("hot", "warm", "cold")]
+    seen = []
+    for d in sorted((tiny_run / "cache" / "runs").glob("aero_dx01*_sep[03]-cone-*")):
+        seen.append([[r[k] for k in crit] for r in read_csv(d / "trials.csv")])
+    assert len(seen) == 4 and all(x == seen[0] for x in seen)
 
 
 def test_wilson_here_agrees_with_summary_json(tiny_run):

@@ -1,10 +1,10 @@
 # Campaign tests (issue 6): Wilson interval, the cone estimator's P(A | delta_c), determinism over jobs, resume;
 # (issue 17) the resume fingerprint, and a campaign under fault injection; the worker threads (no trial lost, no hang);
 # (issue 14) time to first fix; (issue 15.2) the early stop against the whole window, the limb gate; (issue 15.3) the
-# cone search on only the values it needs against the whole array.
+# cone search on only the values it needs against the whole array; the cone memo shared between campaigns.
 foreach(t test_campaign_wilson_and_cone test_campaign_runner_deterministic_and_resumable
     test_campaign_resume_fingerprint test_campaign_fault_injection test_campaign_trial_scheduler
-    test_campaign_first_fix test_campaign_early_stop test_cone_needed_values)
+    test_campaign_first_fix test_campaign_early_stop test_cone_needed_values test_cone_memo)
   sepnav_add_cmocka_test(NAME ${t} SOURCES ${t}.cpp LIBS sepnav_sim_campaign LABELS sim TIMEOUT 300)
   target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/sim)
   # One scratch folder per test: ctest -j runs them side by side.

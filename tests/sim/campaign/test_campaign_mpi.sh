@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `mpirun -n 2 --oversubscribe sepnav campaign` gives the same trials.csv and probabilities as the single-process
-# run with the same seed (cone estimator, and both estimators with a short SIL window), and resumes.
+# run with the same seed (cone estimator, and both estimators with a short SIL window), and resumes; the cone memo
+# written by both ranks serves a single process.
 # Arguments: the sepnav executable, the scenario folder, a scratch folder.
 set -euo pipefail
 sepnav=$1 scenarios=$2 tmp=$3/mpi
@@ -22,6 +23,18 @@ sc="$scenarios/campaign/spin_sep3.toml"
 "${mpirun[@]}" "$sepnav" campaign --scenario "$sc" --trials $n_all --jobs 1 --seed 11 --out "$tmp/mpi" --quiet >/dev/null
 cmp "$tmp/single/trials.csv" "$tmp/mpi/trials.csv" || fail "cone trials.csv differs between 1 process and 2 ranks"
 [ "$(probs "$tmp/single/summary.json")" = "$(probs "$tmp/mpi/summary.json")" ] || fail "cone probabilities differ"
+
+# The cone memo under MPI: each rank writes its own file; a single process then takes every trial from them and
+# its rows are the same.
+"${mpirun[@]}" "$sepnav" campaign --scenario "$sc" --trials $n_first --jobs 1 --seed 11 --out "$tmp/mpi_memo" \
+  --cone-memo "$tmp/memo" --quiet >/dev/null
+[ "$(find "$tmp/memo" -name '*.conememo' | wc -l)" = 2 ] || fail "expected one memo file per rank: $(find "$tmp/memo")"
+"$sepnav" campaign --scenario "$sc" --trials $n_first --jobs 2 --seed 11 --out "$tmp/memo_single" \
+  --cone-memo "$tmp/memo" 2>"$tmp/memo_single.err" >/dev/null
+grep -q "$n_first trials' critical cosines taken from it ($n_first kept there), 0 computed" "$tmp/memo_single.err" ||
+  fail "the single process did not take every trial from the ranks' memo: $(cat "$tmp/memo_single.err")"
+cmp "$tmp/mpi_memo/trials.csv" "$tmp/memo_single/trials.csv" || fail "trials.csv differs with the memo"
+head -$((n_first + 1)) "$tmp/single/trials.csv" | cmp - "$tmp/memo_single/trials.csv" || fail "memo rows differ from the run without it"
 
 printf '[satellite]\nstatic_stability = 0.0\n[sil]\nduration_s = 120.0\n' > "$tmp/sil.toml"
 "$sepnav" campaign --scenario "$tmp/sil.toml" --trials $n_sil --jobs 2 --estimator both --out "$tmp/sil_single" --quiet >/dev/null

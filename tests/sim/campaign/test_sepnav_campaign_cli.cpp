@@ -73,6 +73,25 @@ static void test_bad_input_exits_2(void**)
     r = run("campaign --scenario /nonexistent/x.toml --trials 2 --out " + (fs::path(SEPNAV_TEST_TMP_DIR) / "cli_bad2").string());
     assert_int_equal(r.status, 2);
     expect_contains(r.out, "/nonexistent/x.toml");
+    // A damaged cone memo file: exit 2 naming it, with the fix. The memo's progress line names its folder.
+    const fs::path memo = fs::path(SEPNAV_TEST_TMP_DIR) / "cli_memo";
+    fs::remove_all(memo);
+    const std::string sc = std::string(SEPNAV_SCENARIO_DIR) + "/campaign/aero_dx010_sep1.toml";
+    r = run("campaign --scenario " + sc + " --trials 3 --jobs 1 --cone-memo " + memo.string() + " --out " +
+            (fs::path(SEPNAV_TEST_TMP_DIR) / "cli_memo_a").string());
+    assert_int_equal(r.status, 0);
+    expect_contains(r.out, "cone memo " + memo.string());
+    expect_contains(r.out, "0 trials' critical cosines taken from it (0 kept there), 3 computed and added");
+    fs::path file;
+    for (const auto& d : fs::recursive_directory_iterator(memo))
+        if (d.path().extension() == ".conememo") file = d.path();
+    assert_false(file.empty());
+    std::ofstream(file, std::ios::binary | std::ios::app) << "x";
+    r = run("campaign --scenario " + sc + " --trials 3 --jobs 1 --cone-memo " + memo.string() + " --out " +
+            (fs::path(SEPNAV_TEST_TMP_DIR) / "cli_memo_b").string());
+    assert_int_equal(r.status, 2);
+    expect_contains(r.out, file.string());
+    expect_contains(r.out, "remove " + file.parent_path().string());
 }
 
 static void test_lost_data_exits_3(void**)

@@ -185,6 +185,15 @@ def _seconds(done):
         return 0.0
 
 
+def _has_cone_memo(exe):
+    """Does this sepnav's campaign take --cone-memo? (Its help text lists the option.)"""
+    try:
+        p = subprocess.run([str(exe), "campaign", "--help"], capture_output=True, text=True, check=False)
+    except OSError:
+        return False
+    return "--cone-memo" in p.stdout
+
+
 @dataclasses.dataclass
 class RunTiming:
     name: str
@@ -211,6 +220,12 @@ class Runner:
         self.seed = seed
         self.scenarios = self.cache / "scenarios"
         self.runs = self.cache / "runs"
+        # The cone memo (sim/campaign/cone_memo.hpp): runs that share trials' geometry (the aerodynamic cases' grid
+        # points, sensitivity rows that change only the atmosphere or the success test) compute it once. One folder
+        # per sepnav binary, like the runs themselves.
+        # (A binary from before the memo, as tools/bench/reproduce_bench.sh runs for its before/after pairs, has no
+        # --cone-memo: it runs without one.)
+        self.cone_memo = self.cache / "cone-memo" / self.binary if _has_cone_memo(self.exe) else None
         self.scenarios.mkdir(parents=True, exist_ok=True)
         self.runs.mkdir(parents=True, exist_ok=True)
         self.timings = []  # [RunTiming]
@@ -248,6 +263,7 @@ class Runner:
                 out,
                 "--estimator",
                 estimator,
+                *(["--cone-memo", self.cone_memo] if self.cone_memo else []),
                 "--json",
                 "--quiet",
             ],
