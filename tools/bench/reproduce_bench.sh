@@ -5,6 +5,7 @@
 # empty cache and report folder under a temporary directory; the reports of every build after the first are
 # compared with the first one's (everything before the "## Run" section, and the figures byte for byte).
 #   tools/bench/reproduce_bench.sh BUILD [OLD_BUILD ...]
+# REPRODUCE_BENCH_KEEP=DIR: copy the first build's report folder (reproduction.md, figures) to DIR.
 # REPRODUCE_BENCH_PLAN: full (default) or quick. `make bench` runs the quick plan for the build alone (the full
 # plan takes minutes: run it by hand).
 set -euo pipefail
@@ -42,4 +43,8 @@ for j in $(seq 1 $((i - 1))); do
     echo "figures of build $j differ: $(diff -rq "$tmp/report-0/figures" "$tmp/report-$j/figures" | head -3)"
   fi
 done
+if [ -n "${REPRODUCE_BENCH_KEEP:-}" ]; then
+  mkdir -p "$REPRODUCE_BENCH_KEEP" && cp -r "$tmp/report-0/." "$REPRODUCE_BENCH_KEEP/"
+  echo "report of build 0 kept in $REPRODUCE_BENCH_KEEP"
+fi
 echo "end $(date -u +%FT%TZ), load $(cut -d' ' -f1-3 /proc/loadavg)"
