@@ -24,14 +24,16 @@ find_package(Threads REQUIRED)
 target_link_libraries(sepnav_sim_campaign PUBLIC sepnav_sim_sil sepnav_sim_gnss sepnav_sim_io sepnav_sim_separation
   sepnav_sim_dynamics sepnav_sim_analytic sepnav_sim_environment nlohmann_json::nlohmann_json Eigen3::Eigen
   Threads::Threads)
-# The code version written into summary.json: git describe at configure time (re-run cmake to refresh it).
-execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} describe --always --dirty --abbrev=12
-  OUTPUT_VARIABLE SEPNAV_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _sepnav_git_rc)
-if(NOT _sepnav_git_rc EQUAL 0 OR SEPNAV_GIT_DESCRIBE STREQUAL "")
-  set(SEPNAV_GIT_DESCRIBE "no-git")
-endif()
-set_source_files_properties(campaign_runner.cpp PROPERTIES COMPILE_DEFINITIONS
-  "SEPNAV_CODE_VERSION=\"${PROJECT_VERSION}-${SEPNAV_GIT_DESCRIBE}\"")
+# The code version written into summary.json (and into the cone memo's fingerprint): git describe, refreshed on
+# every build (cmake/SepnavCodeVersion.cmake rewrites the header only when the text changes).
+set(_sepnav_version_h ${CMAKE_CURRENT_BINARY_DIR}/generated/sepnav_code_version.h)
+add_custom_target(sepnav_code_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${_sepnav_version_h} -DPROJECT_VERSION=${PROJECT_VERSION}
+    -P ${CMAKE_SOURCE_DIR}/cmake/SepnavCodeVersion.cmake
+  BYPRODUCTS ${_sepnav_version_h}
+  COMMENT "sepnav code version (git describe)" VERBATIM)
+add_dependencies(sepnav_sim_campaign sepnav_code_version)
+target_include_directories(sepnav_sim_campaign PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # MPI sharding (mpirun -n K sepnav campaign): with Open MPI when found; without it a launched run is refused.
 option(SEPNAV_CAMPAIGN_MPI "shard campaigns over MPI ranks when MPI is found" ON)
 if(SEPNAV_CAMPAIGN_MPI)

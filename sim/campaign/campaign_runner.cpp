@@ -26,9 +26,7 @@ extern "C" {
 #include "fsw/fsw_config_table.h"
 }
 
-#ifndef SEPNAV_CODE_VERSION
-#define SEPNAV_CODE_VERSION "unknown"
-#endif
+#include "sepnav_code_version.h"  // generated at build time (cmake/SepnavCodeVersion.cmake)
 
 namespace sepnav {
 

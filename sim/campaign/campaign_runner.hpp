@@ -52,7 +52,7 @@ CampaignResult run_campaign(const CampaignOptions& opt);
 // The 2 x 3 table with CIs as text, for the console.
 std::string format_summary_table(const nlohmann::json& summary);
 
-// Code version compiled in (git describe at configure time).
+// Code version compiled in (PROJECT_VERSION-git describe --dirty, refreshed at every build).
 const char* code_version();
 
 }  // namespace sepnav

@@ -169,7 +169,7 @@ void ConeMemo::read_file(const std::filesystem::path& file)
         if (!fresh && std::memcmp(it->second.data(), v.data(), sizeof v) != 0)
             throw std::runtime_error(name + ": record " + std::to_string(r) + " (key " + hex(k) +
                                      ") differs from another file's value for the same trial geometry (a sepnav "
-                                     "rebuilt without a new code version?)" + remove);
+                                     "rebuilt from uncommitted edits, with the same code version?)" + remove);
     }
 }
 

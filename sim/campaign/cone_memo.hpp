@@ -19,7 +19,7 @@
 //     records: 16 B key | 6 x f32 critical cosines (limited hot/warm/cold, full hot/warm/cold) |
 //     u64 check (the 128-bit hash's first half over everything before it),
 // in the writing machine's byte order. A file that is not such a file (magic, format, size, fingerprint, check), or
-// two files that give one key different values (a binary rebuilt without a new code version), stops the campaign
+// two files that give one key different values (a binary rebuilt from uncommitted edits: same version), stops the campaign
 // with the file named: the memo is a cache, so the fix is to remove the folder.
 #pragma once
 
