@@ -76,6 +76,7 @@ static void test_bad_input_exits_2(void**)
     // A damaged cone memo file: exit 2 naming it, with the fix. The memo's progress line names its folder.
     const fs::path memo = fs::path(SEPNAV_TEST_TMP_DIR) / "cli_memo";
     fs::remove_all(memo);
+    for (const char* d : {"cli_memo_a", "cli_memo_b"}) fs::remove_all(fs::path(SEPNAV_TEST_TMP_DIR) / d);
     const std::string sc = std::string(SEPNAV_SCENARIO_DIR) + "/campaign/aero_dx010_sep1.toml";
     r = run("campaign --scenario " + sc + " --trials 3 --jobs 1 --cone-memo " + memo.string() + " --out " +
             (fs::path(SEPNAV_TEST_TMP_DIR) / "cli_memo_a").string());
