@@ -113,8 +113,8 @@ lint: setup
 run: all
 	PYTHONPATH=$(PYPATH) SEPNAV_BUILD=$(BUILD) $(ROOT)/tools/run_main.sh $(BUILD)
 
-# The paper's reproduction (docs/reproduction.md, docs/figures/): the full study (about 27 minutes on 2 cores from
-# an empty cache; runs are cached in build/reproduce/runs, keyed by their inputs and the sepnav binary's bytes, so a
+# The paper's reproduction (docs/reproduction.md, docs/figures/): the full study (about 6 minutes on 2 cores from
+# an empty cache, docs/performance.md; runs are cached in build/reproduce/runs, keyed by their inputs and the sepnav binary's bytes, so a
 # rerun with the same build is incremental and a rebuilt sepnav computes everything again). QUICK=1 (or
 # reproduce-quick): a smaller study, written to build/reproduce/report-quick/ so the committed report is not replaced.
 reproduce: all
