@@ -128,7 +128,7 @@ ConeMemo::ConeMemo(const std::filesystem::path& dir, const ConeMemoKey& fingerpr
     if (ec) throw std::runtime_error("cone memo: cannot create " + folder_.string() + ": " + ec.message());
     std::vector<std::filesystem::path> files;
     for (const auto& entry : std::filesystem::directory_iterator(folder_, ec))
-        if (entry.path().extension() == kSuffix) files.push_back(entry.path());
+        if (entry.path().extension() == kSuffix) files.push_back(entry.path());  // .tmp-* of a killed writer: not read
     if (ec) throw std::runtime_error("cone memo: cannot list " + folder_.string() + ": " + ec.message());
     std::sort(files.begin(), files.end());
     for (const auto& f : files) read_file(f);
@@ -138,11 +138,18 @@ ConeMemo::ConeMemo(const std::filesystem::path& dir, const ConeMemoKey& fingerpr
 void ConeMemo::read_file(const std::filesystem::path& file)
 {
     const std::string name = "cone memo: " + file.string();
+    const std::string remove = " (the memo is a cache: remove " + folder_.string() + " and run again)";
+    // The header first, and the file's size against its record count, before the body is read: a file of any size
+    // costs no more memory than the records it says it holds.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) throw std::runtime_error(name + ": not a regular file" + remove);
+    const std::uintmax_t size = std::filesystem::file_size(file, ec);
+    if (ec) throw std::runtime_error(name + ": cannot read its size: " + ec.message());
     std::ifstream in(file, std::ios::binary);
     if (!in) throw std::runtime_error(name + ": cannot read");
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string remove = " (the memo is a cache: remove " + folder_.string() + " and run again)";
-    if (bytes.size() < kHeaderBytes + 8 || std::memcmp(bytes.data(), kMagic, 8) != 0)
+    std::string bytes(kHeaderBytes, '\0');
+    if (size < kHeaderBytes + 8 || !in.read(&bytes[0], static_cast<std::streamsize>(kHeaderBytes)) ||
+        std::memcmp(bytes.data(), kMagic, 8) != 0)
         throw std::runtime_error(name + ": not a cone memo file (magic)" + remove);
     const auto format = get<std::uint32_t>(bytes, 8), record = get<std::uint32_t>(bytes, 12);
     if (format != kFormat || record != kRecordBytes)
@@ -153,10 +160,12 @@ void ConeMemo::read_file(const std::filesystem::path& file)
     if (!(fp == fingerprint_))
         throw std::runtime_error(name + ": fingerprint " + hex(fp) + " in the folder of " + hex(fingerprint_) + remove);
     const auto count = get<std::uint64_t>(bytes, 32);
-    if (count > (bytes.size() - kHeaderBytes - 8) / kRecordBytes ||
-        bytes.size() != kHeaderBytes + count * kRecordBytes + 8)
-        throw std::runtime_error(name + ": " + std::to_string(bytes.size()) + " bytes, " + std::to_string(count) +
-                                 " records need " + std::to_string(kHeaderBytes + count * kRecordBytes + 8) + remove);
+    if (count > (size - kHeaderBytes - 8) / kRecordBytes || size != kHeaderBytes + count * kRecordBytes + 8)
+        throw std::runtime_error(name + ": its " + std::to_string(size) + " bytes are not the " +
+                                 std::to_string(count) + " records its header gives (cut short or damaged)" + remove);
+    bytes.resize(static_cast<std::size_t>(size));
+    if (!in.read(&bytes[kHeaderBytes], static_cast<std::streamsize>(size - kHeaderBytes)))
+        throw std::runtime_error(name + ": cannot read its " + std::to_string(size) + " bytes" + remove);
     const std::size_t body = bytes.size() - 8;
     if (check_of(bytes, body) != get<std::uint64_t>(bytes, body))
         throw std::runtime_error(name + ": check word does not match its contents (damaged)" + remove);

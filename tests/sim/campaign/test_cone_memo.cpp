@@ -152,12 +152,21 @@ static void test_damaged_memo_files_are_refused_by_name(void**)
     expect_refused(options(scen, "damaged2", 8, memo), f, "check word");
     write(good.substr(0, good.size() - 5));  // cut short
     expect_refused(options(scen, "damaged3", 8, memo), f, "bytes");
+    std::string huge = good;  // a record count no file holds: refused before anything is allocated for it
+    std::memset(&huge[32], 0xff, 8);
+    write(huge);
+    expect_refused(options(scen, "damaged3b", 8, memo), f, "records its header gives");
     write("not a memo at all, just text\n");
     expect_refused(options(scen, "damaged4", 8, memo), f, "magic");
     std::string format = good;
     format[8] = 9;
     write(format);
     expect_refused(options(scen, "damaged5", 8, memo), f, "format 9");
+    write(good);
+    const fs::path dir_named_like_a_file = f.parent_path() / "0-0-0.conememo";
+    fs::create_directory(dir_named_like_a_file);
+    expect_refused(options(scen, "damaged5b", 8, memo), dir_named_like_a_file, "not a regular file");
+    fs::remove(dir_named_like_a_file);
     // A file of another configuration's folder moved here.
     std::string foreign = good;
     foreign[16] ^= 0x40;
